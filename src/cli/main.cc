@@ -1,0 +1,63 @@
+// stratosat: command-line front end.
+//
+//   stratosat validate [--params FILE] [--out FILE.json]   engine vs analytic figures as JSON
+//   stratosat run [--params FILE] [--delta RAD] [--duration S] [--dt S] [--engine E] [--out DIR]
+//                                                          open-loop run -> DIR/timeseries.csv
+//   stratosat export-mjcf [--params FILE] [--out FILE.xml]  the MJCF generated from the parameters
+//
+// Exit codes: 0 success, 1 internal error, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "commands.h"
+#include "input_error.h"
+
+int main(int argc, char** argv) {
+  using namespace stratosat;
+  CLI::App app{"stratosat: stratospheric satellite simulator (Xu & Huo 2014)"};
+  app.require_subcommand(1);
+  const std::string default_params = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+
+  ValidateOptions vo;
+  vo.params = default_params;
+  auto* validate = app.add_subcommand("validate", "engine-vs-analytic comparison, printed as JSON");
+  validate->add_option("--params", vo.params, "parameter file (TOML)");
+  validate->add_option("--out", vo.out, "also write the JSON to this file");
+
+  OpenLoopOptions ro;
+  ro.params = default_params;
+  auto* run = app.add_subcommand("run", "open-loop run with a constant rudder deflection");
+  run->add_option("--params", ro.params, "parameter file (TOML)");
+  run->add_option("--delta", ro.delta, "rudder deflection [rad]");
+  run->add_option("--duration", ro.duration, "simulated time [s]");
+  run->add_option("--dt", ro.dt, "time step [s]");
+  run->add_option("--engine", ro.engine, "mujoco or analytic");
+  run->add_option("--out", ro.out, "output folder");
+
+  ExportOptions eo;
+  eo.params = default_params;
+  auto* exp = app.add_subcommand("export-mjcf", "write the MJCF generated from the parameters");
+  exp->add_option("--params", eo.params, "parameter file (TOML)");
+  exp->add_option("--out", eo.out, "output file (default: standard output)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (*validate) return RunValidate(vo);
+    if (*run) return RunOpenLoop(ro);
+    if (*exp) return RunExport(eo);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,137 @@
+#include "commands.h"
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "atomic_file.h"
+#include "engine_sim.h"
+#include "input_error.h"
+#include "lagrange_model.h"
+#include "mjcf_builder.h"
+#include "params.h"
+#include "validation.h"
+
+namespace stratosat {
+
+nlohmann::json ValidationFigures(const std::string& params_path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Params p = LoadParams(params_path);
+  // 100 seeded random states per set (the foundation issue asks for >= 100)
+  const PointwiseErrors wide = ComparePointwise(p, 100, 0.5, 1);
+  const PointwiseErrors op = ComparePointwise(p, 100, 0.02, 2);
+  // 2000 s open loop, delta = 0.01 rad, from the paper's state tilted by 0.01 rad, RK4 at 0.1 s
+  const TrajectoryErrors ol = CompareOpenLoop(p, TiltedStart(), 0.01, 2000.0, 0.1);
+  const PendulumResult pend = PendulumPeriod(p, 1e-4, 2000.0, 0.1);
+  const ConservationResult cons = Conservation(p, 2000.0, 0.1);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json j;
+  j["params"] = params_path;
+  j["mass_matrix_max_rel_err"] = wide.mass_matrix;
+  j["mass_matrix_max_rel_err_operating"] = op.mass_matrix;
+  j["bias_max_rel_err"] = wide.bias;
+  j["bias_max_rel_err_operating"] = op.bias;
+  j["generalized_force_max_rel_err"] = wide.generalized_force;
+  j["generalized_force_max_rel_err_operating"] = op.generalized_force;
+  j["qacc_max_rel_err"] = wide.qacc;
+  j["qacc_max_rel_err_operating"] = op.qacc;
+  j["open_loop_max_abs_dx_m"] = ol.max_abs_dx_m;
+  j["open_loop_max_abs_dy_m"] = ol.max_abs_dy_m;
+  j["open_loop_max_abs_dalpha_rad"] = ol.max_abs_dalpha_rad;
+  j["open_loop_max_abs_dbeta_rad"] = ol.max_abs_dbeta_rad;
+  j["open_loop_max_abs_dpsi_rad"] = ol.max_abs_dpsi_rad;
+  j["open_loop_max_constraint_violation_rad"] = ol.max_constraint_violation_rad;
+  j["pendulum_period_s"] = pend.period_s;
+  j["pendulum_period_closed_form_s"] = pend.closed_form_s;
+  j["pendulum_period_rel_err"] = pend.rel_err;
+  j["energy_drift_rel"] = cons.energy_drift_rel;
+  j["com_altitude_drift_m"] = cons.com_altitude_drift_m;
+  j["balloon_altitude_excursion_m"] = cons.balloon_altitude_excursion_m;
+  j["wall_time_s"] = wall;
+  return j;
+}
+
+int RunValidate(const ValidateOptions& o) {
+  const nlohmann::json j = ValidationFigures(o.params);
+  if (!o.out.empty()) {
+    AtomicFile f(o.out);
+    f.stream() << j.dump(2) << "\n";
+    f.Commit();
+  }
+  std::cout << j.dump(2) << std::endl;
+  return 0;
+}
+
+namespace {
+
+void WriteHeader(std::ostream& out) {
+  out << "t_s,x_m,y_m,z_m,alpha_rad,beta_rad,psi_rad,xd_mps,yd_mps,zd_mps,alphad_radps,betad_radps,"
+         "psid_radps,delta_rad,beta_S_rad,V_S_mps,A_B1_N,A_B2_N,A_S1_N,A_S2_N,A_R1_N,A_R2_N\n";
+}
+
+void WriteRow(std::ostream& out, double t, const State& s, double delta, const AeroLoads& a) {
+  out << t;
+  for (int i = 0; i < 6; ++i) out << ',' << s.q[i];
+  for (int i = 0; i < 6; ++i) out << ',' << s.qd[i];
+  out << ',' << delta << ',' << a.beta_S << ',' << a.V_S << ',' << a.A_B[0] << ',' << a.A_B[1] << ','
+      << a.A_S[0] << ',' << a.A_S[1] << ',' << a.A_R[0] << ',' << a.A_R[1] << '\n';
+}
+
+}  // namespace
+
+int RunOpenLoop(const OpenLoopOptions& o) {
+  const Params p = LoadParams(o.params);
+  if (!(o.dt > 0) || !(o.dt <= 1.0)) throw InputError("command line", "--dt", "out of range", "0 < dt <= 1 s");
+  if (!(o.duration >= 0) || !std::isfinite(o.duration)) {
+    throw InputError("command line", "--duration", "out of range", "a finite duration >= 0 s");
+  }
+  if (!(std::fabs(o.delta) <= p.delta_max)) {
+    throw InputError("command line", "--delta", "out of range",
+                     "|delta| <= rudder.delta_max = " + std::to_string(p.delta_max) + " rad");
+  }
+  if (o.engine != "mujoco" && o.engine != "analytic") {
+    throw InputError("command line", "--engine", "unknown engine \"" + o.engine + "\"", "mujoco, analytic");
+  }
+  EnsureDirectory(o.out);
+  AtomicFile csv(o.out + "/timeseries.csv");
+  WriteHeader(csv.stream());
+  // the paper's initial state (Sec. 4), tilted by 0.01 rad so the open-loop run shows its dynamics
+  const State start = TiltedStart();
+  const long n = std::lround(o.duration / o.dt);
+  if (o.engine == "mujoco") {
+    EngineSim sim(p, o.dt);
+    sim.SetState(start);
+    sim.SetDelta(o.delta);
+    WriteRow(csv.stream(), sim.time(), sim.GetState(), sim.Delta(), sim.Aero());
+    for (long k = 0; k < n; ++k) {
+      sim.Step();
+      WriteRow(csv.stream(), sim.time(), sim.GetState(), sim.Delta(), sim.Aero());
+    }
+  } else {
+    LagrangeModel model(p);
+    State s = start;
+    for (long k = 0; k <= n; ++k) {
+      if (k > 0) s = Rk4Step(model, s, o.delta, o.dt);
+      WriteRow(csv.stream(), k * o.dt, s, o.delta, model.Aero(s.q, s.qd, o.delta));
+    }
+  }
+  csv.Commit();
+  std::cerr << "wrote " << o.out << "/timeseries.csv (" << n + 1 << " rows)\n";
+  return 0;
+}
+
+int RunExport(const ExportOptions& o) {
+  const Params p = LoadParams(o.params);
+  const std::string xml = BuildMjcf(p);
+  if (o.out.empty()) {
+    std::cout << xml;
+  } else {
+    AtomicFile f(o.out);
+    f.stream() << xml;
+    f.Commit();
+  }
+  return 0;
+}
+
+}  // namespace stratosat

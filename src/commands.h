@@ -1,0 +1,36 @@
+// The CLI's subcommands as functions (the executable only parses arguments), so tests can run them.
+#ifndef STRATOSAT_COMMANDS_H_
+#define STRATOSAT_COMMANDS_H_
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace stratosat {
+
+struct ValidateOptions {
+  std::string params;  // parameter file
+  std::string out;     // optional JSON file
+};
+// runs every engine-vs-analytic comparison; returns the figures
+nlohmann::json ValidationFigures(const std::string& params_path);
+int RunValidate(const ValidateOptions& o);
+
+struct OpenLoopOptions {
+  std::string params;
+  double delta = 0.0;       // [rad]
+  double duration = 2000.0;  // [s]
+  double dt = 0.1;          // [s]
+  std::string engine = "mujoco";
+  std::string out = "out/open_loop";
+};
+int RunOpenLoop(const OpenLoopOptions& o);
+
+struct ExportOptions {
+  std::string params;
+  std::string out;  // empty: standard output
+};
+int RunExport(const ExportOptions& o);
+
+}  // namespace stratosat
+
+#endif  // STRATOSAT_COMMANDS_H_
