@@ -27,13 +27,19 @@ set(STRATOSAT_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 set(STRATOSAT_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # core: parameters, frames, aerodynamic force law (no MuJoCo, no Eigen)
-add_library(stratosat_core src/params.cc src/aero.cc)
+add_library(stratosat_core src/params.cc src/toml_input.cc src/aero.cc)
 target_include_directories(stratosat_core PUBLIC src)
 target_link_libraries(stratosat_core PUBLIC tomlplusplus::tomlplusplus)
 
 # analytic Lagrange reference model (Eigen, independent of MuJoCo)
 add_library(stratosat_analytic src/lagrange_model.cc)
 target_link_libraries(stratosat_analytic PUBLIC stratosat_core Eigen3::Eigen)
+
+# hierarchical controller (Sec. 3), its design model is the analytic model
+add_library(stratosat_control src/trajectory.cc src/balloon_tracking.cc src/tether_control.cc
+                              src/sail_yaw_reference.cc src/yaw_control.cc
+                              src/hierarchical_controller.cc)
+target_link_libraries(stratosat_control PUBLIC stratosat_analytic)
 
 # MuJoCo engine: MJCF generation, coordinate map, force callbacks, simulation
 add_library(stratosat_engine src/mjcf_builder.cc src/engine_model.cc src/force_callbacks.cc
@@ -45,8 +51,10 @@ add_library(stratosat_validation src/validation.cc)
 target_link_libraries(stratosat_validation PUBLIC stratosat_engine stratosat_analytic)
 
 # the CLI's subcommands as a library (the executable only parses arguments)
-add_library(stratosat_app src/commands.cc src/atomic_file.cc)
-target_link_libraries(stratosat_app PUBLIC stratosat_validation nlohmann_json::nlohmann_json)
+add_library(stratosat_app src/commands.cc src/atomic_file.cc src/scenario.cc src/scenario_run.cc
+                          src/run_metrics.cc)
+target_link_libraries(stratosat_app PUBLIC stratosat_validation stratosat_control
+                                           nlohmann_json::nlohmann_json)
 
 add_executable(stratosat src/cli/main.cc)
 target_link_libraries(stratosat PRIVATE stratosat_app CLI11::CLI11)
@@ -56,3 +64,27 @@ if(STRATOSAT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# ---- rendering (src/render/): headless OSMesa frames, MP4 through the ffmpeg program ----------
+# (owned by the rendering work; tools/plot_fig2.py is run by tests/plot_test.cc)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(stratosat_render src/render/offscreen_context.cc src/render/frame_renderer.cc
+                             src/render/video_encoder.cc src/render/render_run.cc)
+target_include_directories(stratosat_render PRIVATE ${OSMESA_INCLUDE_DIR})
+target_link_libraries(stratosat_render PUBLIC stratosat_engine mujoco::mujoco
+                                       PRIVATE ${OSMESA_LIBRARY})
+
+add_executable(stratosat_render_demo src/render/demo_main.cc)
+target_link_libraries(stratosat_render_demo PRIVATE stratosat_render CLI11::CLI11)
+target_compile_definitions(stratosat_render_demo PRIVATE
+                           STRATOSAT_MODELS_DIR="${STRATOSAT_MODELS_DIR}")
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(render_benchmark benchmarks/render_benchmark.cc)
+  target_link_libraries(render_benchmark PRIVATE stratosat_render benchmark::benchmark)
+  target_compile_definitions(render_benchmark PRIVATE
+                             STRATOSAT_MODELS_DIR="${STRATOSAT_MODELS_DIR}")
+endif()
+# ---- end rendering --------------------------------------------------------------------------

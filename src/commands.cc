@@ -10,6 +10,8 @@
 #include "lagrange_model.h"
 #include "mjcf_builder.h"
 #include "params.h"
+#include "scenario.h"
+#include "scenario_run.h"
 #include "validation.h"
 
 namespace stratosat {
@@ -119,6 +121,19 @@ int RunOpenLoop(const OpenLoopOptions& o) {
   csv.Commit();
   std::cerr << "wrote " << o.out << "/timeseries.csv (" << n + 1 << " rows)\n";
   return 0;
+}
+
+int RunScenarioCommand(const RunOptions& o) {
+  const Scenario sc = LoadScenario(o.scenario);
+  RunOutput out;
+  out.out_dir = o.out.empty() ? "out/" + sc.name : o.out;
+  out.progress = o.progress;
+  const RunResult r = RunScenario(sc, o.engine, out);
+  std::cout << r.summary.dump(2) << std::endl;
+  std::cerr << "wrote " << out.out_dir << "/timeseries.csv and " << out.out_dir << "/summary.json\n";
+  if (r.completed) return 0;
+  std::cerr << "error: " << r.summary.value("error", std::string("run did not complete")) << "\n";
+  return r.summary["status"] == "interrupted" ? 4 : 3;
 }
 
 int RunExport(const ExportOptions& o) {

@@ -25,6 +25,15 @@ struct OpenLoopOptions {
 };
 int RunOpenLoop(const OpenLoopOptions& o);
 
+struct RunOptions {
+  std::string scenario;
+  std::string engine;  // empty: the scenario's
+  std::string out;     // empty: out/<scenario name>
+  bool progress = true;
+};
+// exit code: 0 completed, 3 diverged, 4 interrupted
+int RunScenarioCommand(const RunOptions& o);
+
 struct ExportOptions {
   std::string params;
   std::string out;  // empty: standard output

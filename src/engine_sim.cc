@@ -66,6 +66,8 @@ void EngineSim::SetState(const State& s, double t) {
     d_->qvel[ctx_.idx.dof[j]] = v8[ctx_.idx.dof[j]];
   }
   d_->time = t;
+  t0_ = t;
+  ctx_.steps = 0;
   mj_forward(m_, d_);
 }
 
@@ -74,7 +76,6 @@ State EngineSim::GetState() const { return ReadState(d_, ctx_); }
 void EngineSim::SetPolicy(RudderPolicy* policy, int control_every) {
   ctx_.policy = policy;
   ctx_.control_every = control_every < 1 ? 1 : control_every;
-  ctx_.steps = 0;
 }
 
 void EngineSim::SetDelta(double delta) {
@@ -85,10 +86,13 @@ void EngineSim::SetDelta(double delta) {
 double EngineSim::Delta() const { return RudderDeflection(m_, d_, ctx_); }
 
 void EngineSim::Step() {
+  // time as t0 + k dt (not a running sum), so the controller sees the same times as the analytic run
+  d_->time = t0_ + static_cast<double>(ctx_.steps) * m_->opt.timestep;
   ctx_.control_due = (ctx_.steps % ctx_.control_every) == 0;
   mj_step(m_, d_);
   ctx_.control_due = false;
   ++ctx_.steps;
+  d_->time = t0_ + static_cast<double>(ctx_.steps) * m_->opt.timestep;
 }
 
 Mat6 EngineSim::MassMatrix() {

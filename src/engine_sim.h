@@ -62,6 +62,7 @@ class EngineSim {
   mjData* d_ = nullptr;
   EngineContext ctx_;
   Mat86 G_;
+  double t0_ = 0;  // time of the last SetState [s]
 };
 
 }  // namespace stratosat

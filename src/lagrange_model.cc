@@ -6,8 +6,8 @@
 //   e_a = de/da = (-ca cb, 0, -sa cb),   e_b = de/db = (sa sb, cb, -ca sb),
 //   |e_a|^2 = cb^2, |e_b|^2 = 1, e_a . e_b = 0, and
 //   e_aa = (sa cb, 0, -ca cb),  e_ab = (ca sb, 0, sa sb),  e_bb = (sa cb, -sb, -ca cb).
-//   r_T = r_B + (l/2) e (tether midpoint), r_S = r_B + l e (sail point O_S), u = e_a a' + e_b b' =
-//   e', r_T' = r_B' + (l/2) u, r_S' = r_B' + l u, |u|^2 = cb^2 a'^2 + b'^2.
+//   r_T = r_B + (l/2) e (tether midpoint), r_S = r_B + l e (sail point O_S),
+//   u = e' = e_a a' + e_b b', r_T' = r_B' + (l/2) u, r_S' = r_B' + l u, |u|^2 = cb^2 a'^2 + b'^2.
 //
 // Kinetic energy (sail stays upright and only yaws, so its centre of mass r_S + (0, 0, z_OC) moves
 // with r_S'):
@@ -37,12 +37,13 @@
 //   psi:   n6 = 0                                                                           (D4)
 // Generalized forces by virtual work, Q_i = sum_k F_k . dr_k/dq_i, with the application points
 //   r_B (A_B), r_S + R_z(psi) [x_OA, 0, z_OA] (A_S), r_S + R_z(psi) [x_OR, 0, z_OR] (A_R):
-//   dr/dx,y,z = I, dr_S/da = l e_a, dr_S/db = l e_b, d(R_z(psi) [x, 0, z])/dpsi = x (-sin psi, cos
-//   psi, 0), and the forces are horizontal: (D5)
-//     Q_x = A_B1 + A_S1 + A_R1 (delta + beta_S),  Q_y = A_B2 + A_S2 + A_R2 (delta + beta_S), Q_z =
-//     0 Q_alpha = -(A_S1 + A_R1 (delta + beta_S)) l ca cb Q_beta  = (A_S1 sa sb + A_S2 cb) l +
-//     (A_R1 sa sb + A_R2 cb) (delta + beta_S) l Q_psi   = x_OA (-A_S1 sin psi + A_S2 cos psi) +
-//     x_OR (-A_R1 sin psi + A_R2 cos psi) (delta + beta_S)
+//   dr/dx,y,z = I, dr_S/da = l e_a, dr_S/db = l e_b,
+//   d(R_z(psi) [x, 0, z])/dpsi = x (-sin psi, cos psi, 0), and all forces are horizontal (D5);
+//   with inc = delta + beta_S:
+//     Q_x = A_B1 + A_S1 + A_R1 inc,  Q_y = A_B2 + A_S2 + A_R2 inc,  Q_z = 0
+//     Q_alpha = -(A_S1 + A_R1 inc) l ca cb
+//     Q_beta  = (A_S1 sa sb + A_S2 cb) l + (A_R1 sa sb + A_R2 cb) inc l
+//     Q_psi   = x_OA (-A_S1 sin psi + A_S2 cos psi) + x_OR (-A_R1 sin psi + A_R2 cos psi) inc
 // (D2), (D4) and (D5) agree term by term with PAPER_ERRATA.md, "Corrected equations of motion".
 #include "lagrange_model.h"
 

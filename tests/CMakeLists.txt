@@ -13,3 +13,14 @@ endfunction()
 stratosat_test(params_test stratosat_core)
 stratosat_test(aero_test stratosat_core)
 stratosat_test(lagrange_model_test stratosat_analytic)
+stratosat_test(mjcf_builder_test stratosat_engine)
+stratosat_test(engine_model_test stratosat_engine)
+
+# ---- rendering and plotting (src/render/, tools/plot_fig2.py) --------------------------------
+stratosat_test(render_test stratosat_render)
+stratosat_test(plot_test)
+# a Python with matplotlib (the pyenv python3 on PATH has none)
+set(STRATOSAT_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib for tools/plot_fig2.py")
+target_compile_definitions(plot_test PRIVATE STRATOSAT_PLOT_PYTHON="${STRATOSAT_PLOT_PYTHON}")
+# ---- end rendering and plotting --------------------------------------------------------------
+stratosat_test(engine_vs_analytic_test stratosat_validation)

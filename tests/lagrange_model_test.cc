@@ -17,6 +17,7 @@
 #include <iostream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,14 @@ namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr int kNumRandomStates = 25;
 constexpr unsigned kSeed = 20140601;
+
+// a measured error as text for RecordProperty (std::to_string would print 1e-15 as 0.000000)
+std::string Sci(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << std::scientific << x;
+  return s.str();
+}
 
 // Table 1 parameters (models/params.toml, B = exact balance)
 Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
@@ -128,7 +137,7 @@ TEST(LagrangeModelTest, MassMatrixIsHessianOfKineticEnergy) {
     }
   }
   std::cout << "max |H_fd - H|_ij / sqrt(H_ii H_jj) = " << max_err << "\n";
-  RecordProperty("max_normalized_H_error", std::to_string(max_err));
+  RecordProperty("max_normalized_H_error", Sci(max_err));
   // no truncation error (T quadratic in q'); roundoff ~ a few eps * T(q' + h) / T_s (~ eps) per
   // evaluation, divided by the 4 h_i h_j normalisation: 1e-12 (~5000 eps) is a safe bound
   EXPECT_LT(max_err, 1e-12);
@@ -151,7 +160,7 @@ TEST(LagrangeModelTest, MassMatrixSymmetricPositiveDefinite) {
     min_rel_eig = std::min(min_rel_eig, eig);
   }
   std::cout << "min eigenvalue of D^-1/2 H D^-1/2 = " << min_rel_eig << "\n";
-  RecordProperty("min_normalized_eigenvalue", std::to_string(min_rel_eig));
+  RecordProperty("min_normalized_eigenvalue", Sci(min_rel_eig));
   // the tether-balloon coupling (M_e l)^2 / (M_T I_e) = 0.016 leaves the normalised eigenvalues
   // near 1; anything below 0.5 would mean a wrong coupling term
   EXPECT_GT(min_rel_eig, 0.5);
@@ -223,8 +232,8 @@ TEST(LagrangeModelTest, MatchesErrataClosedForm) {
     max_n = std::max(max_n, WeightedNorm(model.Bias(s.q, s.qd) - n_e, d, -1.0) / scale);
   }
   std::cout << "model vs errata closed form: max H " << max_H << ", max n " << max_n << "\n";
-  RecordProperty("max_H_vs_errata", std::to_string(max_H));
-  RecordProperty("max_n_vs_errata", std::to_string(max_n));
+  RecordProperty("max_H_vs_errata", Sci(max_H));
+  RecordProperty("max_n_vs_errata", Sci(max_n));
   // same formulas in a different operation order: a few eps (the n3 difference B - W ~ 500 N of
   // 44 kN loses two digits, hence 100 eps)
   EXPECT_LT(max_H, 10 * kEps);
@@ -269,9 +278,9 @@ TEST(LagrangeModelTest, BiasMatchesLagrangianFiniteDifferences) {
   }
   std::cout << "n vs d/dt(dL/dq') - dL/dq (D^-1/2 norm, relative): Coriolis/centrifugal " << max_cor
             << ", gravity/buoyancy " << max_grav << ", total " << max_full << "\n";
-  RecordProperty("max_rel_coriolis_error", std::to_string(max_cor));
-  RecordProperty("max_rel_gravity_error", std::to_string(max_grav));
-  RecordProperty("max_rel_bias_error", std::to_string(max_full));
+  RecordProperty("max_rel_coriolis_error", Sci(max_cor));
+  RecordProperty("max_rel_gravity_error", Sci(max_grav));
+  RecordProperty("max_rel_bias_error", Sci(max_full));
   // central differences with steps ~ eps^(1/3): truncation and roundoff ~ 2e-11 each, the time
   // difference of the (exact-but-rounded) momentum ~ eps/1e-5 ~ 2e-11; 1e-8 leaves a factor ~100
   // while any wrong or missing term (O(1) relative) fails
@@ -343,7 +352,7 @@ TEST(LagrangeModelTest, GeneralizedForceIsVirtualWork) {
   }
   std::cout << "Q vs virtual work: max relative error " << max_err << " (psi component "
             << max_psi_err << ")\n";
-  RecordProperty("max_rel_Q_error", std::to_string(max_err));
+  RecordProperty("max_rel_Q_error", Sci(max_err));
   // stencil truncation 3e-10 and roundoff 1e-9 (see h above): 1e-7 leaves a factor ~100
   EXPECT_LT(max_err, 1e-7);
 }
@@ -402,11 +411,12 @@ TEST(LagrangeModelTest, EnergyConservedWithAeroOff) {
   std::cout << "energy drift over 2000 s: " << max_drift
             << " J; relative to |E0| = " << std::abs(E0) << " J: " << rel_total
             << "; relative to the swing energy " << E_swing << " J: " << rel_swing << "\n";
-  RecordProperty("energy_drift_rel_E0", std::to_string(rel_total));
-  RecordProperty("energy_drift_rel_swing", std::to_string(rel_swing));
-  // RK4's energy error per step for an oscillator is ~ (omega dt)^6 / 144 ~ 2e-18 (omega = 0.026
-  // rad/s), ~ 5e-14 over 20000 steps, plus roundoff of |E0| ~ 1.5e7 J; 1e-9 is the required bound.
-  // It is checked against the swing energy, which is 1e4 times smaller (stricter) than |E0|.
+  RecordProperty("energy_drift_rel_E0", Sci(rel_total));
+  RecordProperty("energy_drift_rel_swing", Sci(rel_swing));
+  // RK4's energy error per step for an oscillator is ~ (omega dt)^6 / 144 ~ 2e-18
+  // (omega = 0.026 rad/s), ~ 5e-14 over 20000 steps, plus roundoff of |E0| ~ 1.5e7 J; 1e-9 is the
+  // required bound. It is checked against the swing energy, which is 1e4 times smaller (stricter)
+  // than |E0|.
   EXPECT_LT(rel_swing, 1e-9);
   EXPECT_LT(rel_total, 1e-9);
 }
@@ -416,8 +426,8 @@ TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
   const LagrangeModel model(p);
   State s;
   s.q << 0.0, 0.0, -35000.0, 0.0, 1e-4, 0.0;
-  // closed form: the balloon is free, so y' = -(M_e l / M_T) beta' and I_eff = I_e - (M_e l)^2 /
-  // M_T
+  // closed form: the balloon is free, so y' = -(M_e l / M_T) beta' and
+  // I_eff = I_e - (M_e l)^2 / M_T
   const double Mel = p.EndMass() * p.l;
   const double I_eff = p.PendulumInertia() - Mel * Mel / p.TotalMass();
   const double period = 2.0 * M_PI * std::sqrt(I_eff / p.PendulumStiffness());
@@ -441,9 +451,9 @@ TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
   std::cout << "pendulum period: closed form " << period << " s, measured " << measured
             << " s over " << (crossings.size() - 1) / 2.0 << " periods, relative error " << rel
             << "\n";
-  RecordProperty("pendulum_period_rel_error", std::to_string(rel));
+  RecordProperty("pendulum_period_rel_error", Sci(rel));
   // sources: amplitude (nonlinear) correction beta0^2/16 ~ 6e-10, RK4 phase error (omega dt)^4/120
-  // ~ 4e-13, linear interpolation of a crossing ~ (omega dt)^2 dt/period ~ 3e-9; required 1e-6
+  // ~ 4e-13, linear interpolation of a crossing ~ (omega dt)^2 dt/period ~ 3e-12; required 1e-6
   EXPECT_LT(rel, 1e-6);
   // the fixed-pivot period 2 pi sqrt(I_e / K) is 0.8% longer: the test tells the two apart
   const double pivot = 2.0 * M_PI * std::sqrt(p.PendulumInertia() / p.PendulumStiffness());
@@ -482,8 +492,8 @@ TEST(LagrangeModelTest, AltitudeConstantAtExactBalance) {
   std::cout << "altitude over 2000 s at B = W: beta0 = 1e-4 start max |dz| = " << max_dz
             << " m; tilted start max |dz| = " << max_dz_tilt
             << " m (physical swing), max drift of z + (M_e l/M_T) e_z = " << max_dc << " m\n";
-  RecordProperty("max_dz_small_beta", std::to_string(max_dz));
-  RecordProperty("max_dz_invariant_tilted", std::to_string(max_dc));
+  RecordProperty("max_dz_small_beta", Sci(max_dz));
+  RecordProperty("max_dz_invariant_tilted", Sci(max_dc));
   EXPECT_LT(max_dz, 1e-3);  // required: 1 mm
   EXPECT_LT(max_dc, 1e-3);  // required: 1 mm
   // the tilted swing is bounded by its kinematic amplitude (M_e l / M_T) (1 - cos(0.01)^2) + 1 mm
@@ -534,10 +544,11 @@ TEST(LagrangeModelTest, Rk4IsFourthOrder) {
   std::cout << "RK4 over " << t_end << " s: error ratio e(dt)/e(dt/2) at dt = " << dt << " s: q "
             << e_q1 / e_q2 << ", q' " << e_v1 / e_v2 << " (errors " << e_q1 << ", " << e_q2 << " / "
             << e_v1 << ", " << e_v2 << ")\n";
-  RecordProperty("rk4_ratio_q", std::to_string(e_q1 / e_q2));
-  RecordProperty("rk4_ratio_qd", std::to_string(e_v1 / e_v2));
-  // order 4: ratio 2^4 = 16. The band 14..18.5 allows the next-order term (a few % at omega dt ~
-  // 0.1) and the reference's own error ((1/16)^4 of e(dt/2)); order 3 (8) or 5 (32) would fail
+  RecordProperty("rk4_ratio_q", Sci(e_q1 / e_q2));
+  RecordProperty("rk4_ratio_qd", Sci(e_v1 / e_v2));
+  // order 4: ratio 2^4 = 16. The band 14..18.5 allows the next-order term (a few % at
+  // omega dt ~ 0.1) and the reference's own error ((1/16)^4 of e(dt/2)); order 3 (8) or 5 (32)
+  // fails
   EXPECT_GT(e_q1 / e_q2, 14.0);
   EXPECT_LT(e_q1 / e_q2, 18.5);
   EXPECT_GT(e_v1 / e_v2, 14.0);

@@ -1,11 +1,11 @@
 // stratosat: command-line front end.
 //
 //   stratosat validate [--params FILE] [--out FILE.json]   engine vs analytic figures as JSON
-//   stratosat run [--params FILE] [--delta RAD] [--duration S] [--dt S] [--engine E] [--out DIR]
-//                                                          open-loop run -> DIR/timeseries.csv
+//   stratosat run SCENARIO [--out DIR] [--engine mujoco|analytic]
+//                                                          -> DIR/timeseries.csv, DIR/summary.json
 //   stratosat export-mjcf [--params FILE] [--out FILE.xml]  the MJCF generated from the parameters
 //
-// Exit codes: 0 success, 1 internal error, 2 bad input.
+// Exit codes: 0 success, 1 internal error, 2 bad input, 3 diverged, 4 interrupted (SIGINT/SIGTERM).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
@@ -26,15 +26,13 @@ int main(int argc, char** argv) {
   validate->add_option("--params", vo.params, "parameter file (TOML)");
   validate->add_option("--out", vo.out, "also write the JSON to this file");
 
-  OpenLoopOptions ro;
-  ro.params = default_params;
-  auto* run = app.add_subcommand("run", "open-loop run with a constant rudder deflection");
-  run->add_option("--params", ro.params, "parameter file (TOML)");
-  run->add_option("--delta", ro.delta, "rudder deflection [rad]");
-  run->add_option("--duration", ro.duration, "simulated time [s]");
-  run->add_option("--dt", ro.dt, "time step [s]");
-  run->add_option("--engine", ro.engine, "mujoco or analytic");
-  run->add_option("--out", ro.out, "output folder");
+  RunOptions ro;
+  auto* run = app.add_subcommand("run", "run a scenario -> DIR/timeseries.csv, DIR/summary.json");
+  run->add_option("scenario", ro.scenario, "scenario file (TOML), e.g. scenarios/paper_orbit_change.toml")
+      ->required();
+  run->add_option("--engine", ro.engine, "mujoco or analytic (default: the scenario's)");
+  run->add_option("--out", ro.out, "output folder (default: out/<scenario name>)");
+  run->add_flag("--no-progress", [&](std::int64_t) { ro.progress = false; }, "no progress bar");
 
   ExportOptions eo;
   eo.params = default_params;
@@ -50,7 +48,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*validate) return RunValidate(vo);
-    if (*run) return RunOpenLoop(ro);
+    if (*run) return RunScenarioCommand(ro);
     if (*exp) return RunExport(eo);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -1,0 +1,486 @@
+#include "render/frame_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "frames.h"
+#include "mjcf_builder.h"
+
+namespace stratosat {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// colours [rgba]
+constexpr float kBalloonRgba[4] = {1.0f, 0.82f, 0.2f, 1.0f};
+constexpr float kSailRgba[4] = {1.0f, 0.4f, 0.1f, 1.0f};
+constexpr float kTetherRgba[4] = {0.95f, 0.95f, 0.95f, 1.0f};
+constexpr float kPlumbRgba[4] = {0.8f, 0.8f, 0.8f, 0.5f};
+constexpr float kTrackRgba[4] = {1.0f, 0.92f, 0.2f, 1.0f};
+constexpr float kOrbitRgba[4] = {0.2f, 1.0f, 0.45f, 1.0f};
+constexpr float kGridRgba[4] = {0.75f, 0.78f, 0.72f, 0.55f};
+constexpr float kRudderRgba[4] = {0.9f, 0.08f, 0.08f, 1.0f};
+constexpr float kGhostAlpha = 0.3f;  // the MJCF rudder (fixed at delta = 0), translucent
+
+// lengths of the decor, as fractions of the view's camera distance [-]
+constexpr double kBalloonMarker = 0.011;  // overview balloon marker radius
+constexpr double kSailMarker = 0.008;     // overview sail marker radius
+constexpr double kHeadingArrow = 0.07;    // overview sail heading arrow length
+constexpr double kMapMarker = 0.012;      // map markers radius
+
+// clip planes of the views [m]: overview sees 200 km of ground, the close-ups 2 km
+constexpr double kOverviewNear = 10, kOverviewFar = 200e3;
+constexpr double kCloseNear = 0.1, kCloseFar = 2000;
+
+// in the sail inset the tether is drawn with this radius instead of the MJCF's exaggerated 1 m [m]
+constexpr double kSailViewTetherRadius = 0.03;
+// map inset grid spacing [m]
+constexpr double kMapGrid = 500;
+// ground track: drawn points at full resolution near the balloon, then decimated [-]
+constexpr int kTrackRecent = 150, kTrackMaxDrawn = 350;
+
+int FontScaleFor(int height) {
+  // 150 % at 720 rows, in MuJoCo's steps of 50 %
+  const int s = static_cast<int>(std::lround(150.0 * height / 720.0 / 50.0)) * 50;
+  return std::clamp(s, 50, 300);
+}
+
+int RequireId(const mjModel* m, int type, const char* name, const char* what) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) {
+    throw std::runtime_error(std::string("FrameRenderer: the model has no ") + what + " \"" + name +
+                             "\"");
+  }
+  return id;
+}
+
+// orthonormal frame (row-major, as mjvGeom::mat) whose z axis is the unit vector z
+void FrameFromZ(const double z[3], float mat[9]) {
+  mjtNum quat[4], m9[9];
+  mju_quatZ2Vec(quat, z);
+  mju_quat2Mat(m9, quat);
+  for (int i = 0; i < 9; ++i) mat[i] = static_cast<float>(m9[i]);
+}
+
+}  // namespace
+
+FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const FrameStyle& style)
+    : width_(width), height_(height), style_(style), scale_(height / 720.0) {
+  if (width < 16 || height < 16 || width % 2 || height % 2) {
+    throw std::runtime_error("FrameRenderer: frame size must be even and at least 16x16, got " +
+                             std::to_string(width) + "x" + std::to_string(height));
+  }
+  gl_ = std::make_unique<OffscreenContext>();
+  // our own copy of the model: only its visual settings change
+  m_ = mj_copyModel(nullptr, m);
+  if (!m_) throw std::runtime_error("FrameRenderer: could not copy the model");
+  m_->vis.global.offwidth = std::max(m_->vis.global.offwidth, width);
+  m_->vis.global.offheight = std::max(m_->vis.global.offheight, height);
+  m_->vis.quality.shadowsize = 0;
+  d_ = mj_makeData(m_);
+  try {
+    body_balloon_ = RequireId(m_, mjOBJ_BODY, mjcf_names::kBalloon, "body");
+    body_sail_ = RequireId(m_, mjOBJ_BODY, mjcf_names::kSail, "body");
+    geom_rudder_ = RequireId(m_, mjOBJ_GEOM, "rudder", "geom");
+    site_hinge_ = RequireId(m_, mjOBJ_SITE, "rudder_hinge", "site");
+    jnt_x_ = RequireId(m_, mjOBJ_JOINT, mjcf_names::kBalloonX, "joint");
+    if (m_->jnt_type[jnt_x_] != mjJNT_SLIDE || std::fabs(m_->jnt_axis[3 * jnt_x_] - 1.0) > 1e-12) {
+      throw std::runtime_error("FrameRenderer: joint balloon_x must slide along the world x axis");
+    }
+  } catch (...) {
+    mj_deleteData(d_);
+    mj_deleteModel(m_);
+    throw;
+  }
+  geom_tether_ = mj_name2id(m_, mjOBJ_GEOM, mjcf_names::kTether);  // optional
+  geom_ground_ = mj_name2id(m_, mjOBJ_GEOM, "ground");                // optional
+  if (geom_ground_ >= 0 && m_->geom_type[geom_ground_] == mjGEOM_PLANE) {
+    // the texture repeats every 2 size / texrepeat along x (MuJoCo's 2D plane mapping); moving the
+    // plane by whole periods keeps its pattern fixed on the ground
+    const int mat = m_->geom_matid[geom_ground_];
+    const double size_x = m_->geom_size[3 * geom_ground_];
+    if (mat >= 0 && m_->mat_texrepeat[2 * mat] > 0 && !m_->mat_texuniform[mat]) {
+      ground_period_ = 2.0 * size_x / m_->mat_texrepeat[2 * mat];
+    }
+    // a coarse tessellation: the plane is lit by directional lights only, a fine grid costs time
+    m_->geom_size[3 * geom_ground_ + 2] = size_x / 8;
+  } else {
+    geom_ground_ = -1;
+  }
+
+  mjv_defaultScene(&scn_);
+  mjv_makeScene(m_, &scn_, 2000);
+  mjv_defaultOption(&opt_);
+  mjr_defaultContext(&con_);
+  mjr_makeContext(m_, &con_, FontScaleFor(height));
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  if (con_.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&con_);
+    mjv_freeScene(&scn_);
+    mj_deleteData(d_);
+    mj_deleteModel(m_);
+    throw std::runtime_error("FrameRenderer: offscreen rendering is not supported by this context");
+  }
+  scn_.flags[mjRND_SHADOW] = 0;
+  scn_.flags[mjRND_REFLECTION] = 0;
+  scn_.flags[mjRND_SKYBOX] = getenv("STRAT_NOSKY") ? 0 : 1;  // EXPERIMENT
+
+  // layout (OpenGL rectangles: origin at the bottom left); insets 30 % of the frame
+  const int iw = static_cast<int>(0.30 * width) & ~1, ih = static_cast<int>(0.30 * height) & ~1;
+  const int margin = std::max(2, static_cast<int>(std::lround(10 * scale_)));
+  rects_[kOverview] = {0, 0, width, height};
+  rects_[kBalloon] = {width - iw - margin, height - ih - margin, iw, ih};
+  rects_[kSail] = {width - iw - margin, margin, iw, ih};
+  rects_[kMap] = {margin, margin, iw, ih};
+  for (mjvCamera& c : cam_) mjv_defaultCamera(&c);
+}
+
+FrameRenderer::~FrameRenderer() {
+  gl_->MakeCurrent();
+  mjr_freeContext(&con_);
+  mjv_freeScene(&scn_);
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
+
+void FrameRenderer::UpdateKinematics(const mjData* d) {
+  const int adr = m_->jnt_qposadr[jnt_x_];
+  const double x = d->qpos[adr];
+  shift_x_ = ground_period_ > 0 ? ground_period_ * std::floor(x / ground_period_) : x;
+  d_->time = d->time;
+  std::memcpy(d_->qpos, d->qpos, sizeof(mjtNum) * m_->nq);
+  std::memcpy(d_->qvel, d->qvel, sizeof(mjtNum) * m_->nv);
+  if (m_->nu) std::memcpy(d_->ctrl, d->ctrl, sizeof(mjtNum) * m_->nu);
+  if (m_->na) std::memcpy(d_->act, d->act, sizeof(mjtNum) * m_->na);
+  d_->qpos[adr] -= shift_x_;
+  mj_kinematics(m_, d_);
+  mj_camlight(m_, d_);
+}
+
+void FrameRenderer::Render(const mjData* d, const Overlay& o, std::vector<unsigned char>& rgb) {
+  gl_->MakeCurrent();
+  UpdateKinematics(d);
+
+  // ground track: the balloon's ground point (true world x), and the desired orbit there
+  const mjtNum* pb = d_->xpos + 3 * body_balloon_;
+  const double yd_W = std::isnan(o.y_d) ? std::nan("") : PaperToWorld({0.0, o.y_d, 0.0})[1];
+  const TrackPoint tp{pb[0] + shift_x_, pb[1], yd_W};
+  if (track_.empty() || std::hypot(tp.x - track_.back().x, tp.y - track_.back().y) > 1.0 ||
+      (std::isnan(tp.y_d) != std::isnan(track_.back().y_d))) {
+    track_.push_back(tp);
+  } else {
+    track_.back() = tp;
+  }
+
+  // main view, then the insets with a thin frame around each
+  RenderView(kOverview, o);
+  const int border = std::max(1, static_cast<int>(std::lround(2 * scale_)));
+  for (View v : {kBalloon, kSail, kMap}) {
+    if (getenv("STRAT_VIEWS") && !(atoi(getenv("STRAT_VIEWS")) & (1 << v))) continue;  // EXPERIMENT
+    const mjrRect r = rects_[v];
+    mjr_rectangle({r.left - border, r.bottom - border, r.width + 2 * border, r.height + 2 * border},
+                  0.85f, 0.85f, 0.85f, 1.0f);
+    RenderView(v, o);
+  }
+
+  // text overlay
+  char values[512];
+  const double e = o.y - o.y_d;
+  auto num = [](double v, const char* fmt) {
+    char b[64];
+    if (std::isnan(v)) return std::string("--");
+    std::snprintf(b, sizeof b, fmt, v);
+    return std::string(b);
+  };
+  std::snprintf(values, sizeof values, "%s s\n%s m\n%s m\n%s m\n%s deg\n%s deg", num(o.t, "%.0f").c_str(),
+                num(o.y, "%.1f").c_str(), num(o.y_d, "%.1f").c_str(), num(e, "%+.2f").c_str(),
+                num(o.delta * kRadToDeg, "%+.3f").c_str(), num(o.psi * kRadToDeg, "%+.2f").c_str());
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rects_[kOverview],
+              "time t\nballoon y (south)\ndesired y_d\nerror y - y_d\nrudder delta\nsail yaw psi",
+              values, &con_);
+
+  // read back (OpenGL rows are bottom-up)
+  const size_t row = static_cast<size_t>(width_) * 3;
+  rgb.resize(row * height_);
+  std::vector<unsigned char> up(rgb.size());
+  mjr_readPixels(up.data(), nullptr, rects_[kOverview], &con_);
+  for (int r = 0; r < height_; ++r) {
+    std::memcpy(rgb.data() + row * r, up.data() + row * (height_ - 1 - r), row);
+  }
+}
+
+void FrameRenderer::RenderView(View v, const Overlay& o) {
+  const mjtNum* pb = d_->xpos + 3 * body_balloon_;
+  const mjtNum* ps = d_->xpos + 3 * body_sail_;
+  mjvCamera& cam = cam_[v];
+  cam.type = mjCAMERA_FREE;
+  double znear = kCloseNear, zfar = kCloseFar;
+  char title[200] = "";
+  switch (v) {
+    case kOverview:
+      for (int i = 0; i < 3; ++i) cam.lookat[i] = 0.5 * (pb[i] + ps[i]);
+      cam.distance = style_.overview_distance;
+      cam.azimuth = style_.overview_azimuth;
+      cam.elevation = style_.overview_elevation;
+      znear = kOverviewNear;
+      zfar = kOverviewFar;
+      break;
+    case kBalloon: {
+      const int g = m_->body_geomadr[body_balloon_];
+      const double r = m_->body_geomnum[body_balloon_] > 0 ? m_->geom_rbound[g] : 50.0;
+      for (int i = 0; i < 3; ++i) cam.lookat[i] = pb[i];
+      cam.lookat[2] -= 0.6 * r;
+      cam.distance = 5.0 * r;
+      cam.azimuth = style_.overview_azimuth;
+      cam.elevation = -8;
+      std::snprintf(title, sizeof title, "balloon, true scale (radius %.0f m)", r);
+      break;
+    }
+    case kSail: {
+      // centre between the sail's origin O_S and the rudder's trailing edge; nose to the right
+      const mjtNum* R = d_->xmat + 9 * body_sail_;
+      const mjtNum* gr = d_->geom_xpos + 3 * geom_rudder_;
+      for (int i = 0; i < 3; ++i) cam.lookat[i] = 0.5 * (ps[i] + gr[i]);
+      const double heading = std::atan2(R[3], R[0]);  // x_S in world, from east toward north
+      cam.distance = 6.5;
+      cam.azimuth = heading * kRadToDeg + 90.0;
+      cam.elevation = -60;
+      std::snprintf(title, sizeof title, "sail + rudder, true scale (rudder angle drawn %gx)",
+                    style_.rudder_gain);
+      break;
+    }
+    case kMap: {
+      const double yd_W = std::isnan(o.y_d) ? pb[1] : PaperToWorld({0.0, o.y_d, 0.0})[1];
+      cam.lookat[0] = pb[0];
+      cam.lookat[1] = 0.5 * (pb[1] + yd_W);
+      cam.lookat[2] = 0;
+      cam.distance = style_.map_half_height / std::tan(0.5 * m_->vis.global.fovy / kRadToDeg);
+      cam.azimuth = 90;  // north up, east right
+      cam.elevation = -90;
+      znear = kOverviewNear;
+      zfar = 3 * cam.distance;
+      std::snprintf(title, sizeof title, "ground track, top view, north up (grid %.0f m)",
+                    kMapGrid);
+      break;
+    }
+    default:
+      return;
+  }
+  mjv_updateScene(m_, d_, &opt_, nullptr, &cam, mjCAT_ALL, &scn_);
+  PlaceGround(cam.lookat);
+  switch (v) {
+    case kOverview:
+      AddOverviewDecor(o);
+      break;
+    case kSail:
+      AddSailDecor(o);
+      break;
+    case kMap:
+      AddMapDecor(o);
+      break;
+    default:
+      break;
+  }
+  SetClip(znear, zfar);
+  glcam_[v] = mjv_averageCamera(scn_.camera, scn_.camera + 1);
+  mjr_render(rects_[v], &scn_, &con_);
+  rendered_[v] = true;
+  if (title[0]) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rects_[v], title, nullptr, &con_);
+}
+
+void FrameRenderer::AddOverviewDecor(const Overlay&) {
+  const mjtNum* pb = d_->xpos + 3 * body_balloon_;
+  const mjtNum* ps = d_->xpos + 3 * body_sail_;
+  const double D = cam_[kOverview].distance;
+  AddLine(pb, ps, 2.5f * scale_, kTetherRgba);
+  const double ground[3] = {pb[0], pb[1], 5.0};
+  AddLine(pb, ground, 1.0f * scale_, kPlumbRgba);
+  AddSphere(pb, kBalloonMarker * D, kBalloonRgba, "  balloon (35 km)");
+  AddSphere(ps, kSailMarker * D, kSailRgba, "  sail (20 km)");
+  // the sail's heading x_S
+  const mjtNum* R = d_->xmat + 9 * body_sail_;
+  const double L = kHeadingArrow * D;
+  const double tip[3] = {ps[0] + L * R[0], ps[1] + L * R[3], ps[2] + L * R[6]};
+  AddLine(ps, tip, 3.0f * scale_, kSailRgba);
+  AddTrack(5.0, 2.0f * scale_, true);
+}
+
+void FrameRenderer::AddSailDecor(const Overlay& o) {
+  // model geoms: the fixed rudder becomes a ghost, the tether is drawn thin
+  for (int i = 0; i < scn_.ngeom; ++i) {
+    mjvGeom& g = scn_.geoms[i];
+    if (g.objtype != mjOBJ_GEOM) continue;
+    if (g.objid == geom_rudder_) g.rgba[3] = kGhostAlpha;
+    if (g.objid == geom_tether_ && g.type == mjGEOM_CAPSULE) {
+      g.size[0] = g.size[1] = static_cast<float>(kSailViewTetherRadius);
+    }
+  }
+  // deflected rudder: the model's rudder box turned about the hinge's vertical axis (the sail
+  // body's z, world up while the sail is level) by rudder_gain * delta. delta > 0 turns the trailing
+  // edge toward the sail's -y_S side in MuJoCo's frame (south for psi = 0): the side force
+  // A_R ~ (delta + beta_S) then points north and gives the positive yaw moment of aero.h
+  const double angle = std::clamp(style_.rudder_gain * o.delta, -1.2, 1.2);
+  const mjtNum* R = d_->xmat + 9 * body_sail_;  // sail body frame in world
+  const mjtNum* h = d_->site_xpos + 3 * site_hinge_;
+  double off_l[3];  // rudder centre from the hinge, sail body frame
+  for (int i = 0; i < 3; ++i) off_l[i] = m_->geom_pos[3 * geom_rudder_ + i] - m_->site_pos[3 * site_hinge_ + i];
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double Rz[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+  double Rl[9], off_w[3], pos[3], mat[9];
+  mju_mulMatMat(Rl, R, Rz, 3, 3, 3);  // rudder frame in world
+  mju_mulMatVec(off_w, Rl, off_l, 3, 3);
+  for (int i = 0; i < 3; ++i) pos[i] = h[i] + off_w[i];
+  // the model's rudder geom frame is the body frame turned by geom_quat
+  double Rg[9];
+  mju_quat2Mat(Rg, m_->geom_quat + 4 * geom_rudder_);
+  mju_mulMatMat(mat, Rl, Rg, 3, 3, 3);
+  mjvGeom* g = NewGeom();
+  if (!g) return;
+  const double* sz = m_->geom_size + 3 * geom_rudder_;
+  mjv_initGeom(g, mjGEOM_BOX, sz, pos, mat, kRudderRgba);
+  g->category = mjCAT_DECOR;
+}
+
+void FrameRenderer::AddMapDecor(const Overlay&) {
+  const mjvCamera& cam = cam_[kMap];
+  const double half_h = style_.map_half_height;
+  const double half_w = half_h * rects_[kMap].width / rects_[kMap].height;
+  // grid lines, fixed on the ground (true world coordinates, multiples of kMapGrid)
+  const double x0 = cam.lookat[0] + shift_x_, y0 = cam.lookat[1];
+  for (double gx = kMapGrid * std::floor((x0 - half_w) / kMapGrid); gx <= x0 + half_w; gx += kMapGrid) {
+    const double a[3] = {WorldX(gx), y0 - half_h, 1.0}, b[3] = {WorldX(gx), y0 + half_h, 1.0};
+    AddLine(a, b, 1.0f * scale_, kGridRgba);
+  }
+  for (double gy = kMapGrid * std::floor((y0 - half_h) / kMapGrid); gy <= y0 + half_h; gy += kMapGrid) {
+    const double a[3] = {WorldX(x0 - half_w), gy, 1.0}, b[3] = {WorldX(x0 + half_w), gy, 1.0};
+    AddLine(a, b, 1.0f * scale_, kGridRgba);
+  }
+  AddTrack(2.0, 2.5f * scale_, false);
+  const mjtNum* pb = d_->xpos + 3 * body_balloon_;
+  const mjtNum* ps = d_->xpos + 3 * body_sail_;
+  const double r = kMapMarker * cam.distance;
+  const double gb[3] = {pb[0], pb[1], 3.0}, gs[3] = {ps[0], ps[1], 3.0};
+  AddSphere(gb, r, kBalloonRgba, " balloon");
+  AddSphere(gs, 0.7 * r, kSailRgba, " sail");
+}
+
+void FrameRenderer::AddTrack(double z, float width_px, bool overview) {
+  if (track_.empty()) return;
+  // indices drawn: the newest kTrackRecent points, then every stride-th older one
+  const int n = static_cast<int>(track_.size());
+  const int older = std::max(0, n - kTrackRecent);
+  const int stride = std::max(1, older / std::max(1, kTrackMaxDrawn - kTrackRecent));
+  std::vector<int> idx;
+  for (int i = 0; i < older; i += stride) idx.push_back(i);
+  for (int i = older; i < n; ++i) idx.push_back(i);
+  for (size_t k = 1; k < idx.size(); ++k) {
+    const TrackPoint& p = track_[idx[k - 1]];
+    const TrackPoint& q = track_[idx[k]];
+    const double a[3] = {WorldX(p.x), p.y, z}, b[3] = {WorldX(q.x), q.y, z};
+    AddLine(a, b, width_px, kTrackRgba);
+    if (!std::isnan(p.y_d) && !std::isnan(q.y_d)) {
+      const double c[3] = {WorldX(p.x), p.y_d, z}, e[3] = {WorldX(q.x), q.y_d, z};
+      AddLine(c, e, width_px, kOrbitRgba);
+    }
+  }
+  // the current desired orbit, ahead of the balloon (east, the direction of flight)
+  const TrackPoint& last = track_.back();
+  if (!std::isnan(last.y_d)) {
+    const double ahead = overview ? 60e3 : 20e3;
+    const double a[3] = {WorldX(last.x), last.y_d, z}, b[3] = {WorldX(last.x) + ahead, last.y_d, z};
+    AddLine(a, b, width_px, kOrbitRgba, overview ? nullptr : " desired orbit y_d");
+  }
+}
+
+void FrameRenderer::PlaceGround(const double lookat[3]) {
+  if (geom_ground_ < 0) return;
+  if (getenv("STRAT_NOGROUND")) {  // EXPERIMENT
+    for (int i = 0; i < scn_.ngeom; ++i) if (scn_.geoms[i].objid == geom_ground_ && scn_.geoms[i].objtype == mjOBJ_GEOM) scn_.geoms[i].rgba[3] = 0;
+  }
+  for (int i = 0; i < scn_.ngeom; ++i) {
+    mjvGeom& g = scn_.geoms[i];
+    if (g.objtype != mjOBJ_GEOM || g.objid != geom_ground_) continue;
+    for (int k = 0; k < 2; ++k) {
+      // lookat is in the shifted frame, whose origin is a whole number of periods from the true one
+      g.pos[k] = static_cast<float>(ground_period_ > 0
+                                        ? ground_period_ * std::round(lookat[k] / ground_period_)
+                                        : lookat[k]);
+    }
+  }
+}
+
+void FrameRenderer::SetClip(double znear, double zfar) {
+  // mjv_updateScene derives the frustum from vis.map.znear * stat.extent; rescale it so the field
+  // of view is kept
+  for (mjvGLCamera& c : scn_.camera) {
+    const float k = static_cast<float>(znear / c.frustum_near);
+    c.frustum_bottom *= k;
+    c.frustum_top *= k;
+    c.frustum_center *= k;
+    c.frustum_near = static_cast<float>(znear);
+    c.frustum_far = static_cast<float>(zfar);
+  }
+}
+
+mjvGeom* FrameRenderer::NewGeom() {
+  if (scn_.ngeom >= scn_.maxgeom) return nullptr;
+  return scn_.geoms + scn_.ngeom++;
+}
+
+void FrameRenderer::AddLine(const double a[3], const double b[3], float width_px,
+                            const float rgba[4], const char* label) {
+  double dir[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double len = mju_normalize3(dir);
+  if (len < 1e-9) return;
+  mjvGeom* g = NewGeom();
+  if (!g) return;
+  mjv_initGeom(g, mjGEOM_LINE, nullptr, a, nullptr, rgba);
+  FrameFromZ(dir, g->mat);
+  // a line runs from pos along its z axis for size[2]; its width is size[0] * lineWidth pixels
+  g->size[0] = g->size[1] = width_px;
+  g->size[2] = static_cast<float>(len);
+  g->category = mjCAT_DECOR;
+  if (label) std::snprintf(g->label, sizeof g->label, "%s", label);
+}
+
+void FrameRenderer::AddSphere(const double p[3], double radius, const float rgba[4],
+                              const char* label) {
+  mjvGeom* g = NewGeom();
+  if (!g) return;
+  const double size[3] = {radius, radius, radius};
+  mjv_initGeom(g, mjGEOM_SPHERE, size, p, nullptr, rgba);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.35f;
+  if (label) std::snprintf(g->label, sizeof g->label, "%s", label);
+}
+
+bool FrameRenderer::Project(View v, const double p_W[3], double* col, double* row) const {
+  if (v < 0 || v >= kNumViews || !rendered_[v]) return false;
+  const mjvGLCamera& c = glcam_[v];
+  const mjrRect& r = rects_[v];
+  const double p[3] = {WorldX(p_W[0]), p_W[1], p_W[2]};
+  double rel[3], right[3];
+  const double f[3] = {c.forward[0], c.forward[1], c.forward[2]};
+  const double u[3] = {c.up[0], c.up[1], c.up[2]};
+  for (int i = 0; i < 3; ++i) rel[i] = p[i] - c.pos[i];
+  mju_cross(right, f, u);
+  const double zc = mju_dot3(rel, f);
+  if (zc <= c.frustum_near) return false;
+  const double xc = mju_dot3(rel, right) * c.frustum_near / zc;
+  const double yc = mju_dot3(rel, u) * c.frustum_near / zc;
+  const double half_h = 0.5 * (c.frustum_top - c.frustum_bottom);
+  const double half_w = half_h * r.width / r.height;
+  const double nx = (xc - c.frustum_center) / half_w;
+  const double ny = (yc - 0.5 * (c.frustum_top + c.frustum_bottom)) / half_h;
+  if (std::fabs(nx) > 1 || std::fabs(ny) > 1) return false;
+  *col = r.left + 0.5 * (nx + 1) * r.width;
+  *row = height_ - (r.bottom + 0.5 * (ny + 1) * r.height);
+  return true;
+}
+
+}  // namespace stratosat

@@ -1,0 +1,126 @@
+// One video frame of the stratospheric satellite, rendered headless with MuJoCo's OpenGL renderer.
+//
+// The system spans four orders of magnitude (a 45 m balloon, a 15 km tether, a 6 m^2 sail with a
+// 2 m^2 rudder), so a frame is a composite (pixel rectangles for 1280x720; scaled with the size):
+//   overview  the whole frame: a free camera ~28 km from the tether midpoint, from the south-west;
+//             the balloon and the sail get enlarged, labelled markers (extra scene geoms), the tether
+//             is a line between them, a plumb line drops from the balloon to its ground track
+//   balloon   top-right inset, true scale: the balloon and the top of the tether
+//   sail      bottom-right inset, true scale: wing, boom and rudder seen from above; the MJCF's rudder
+//             geom is fixed to the sail body, so it is shown as a translucent ghost at delta = 0 and
+//             the deflected rudder is drawn as an extra box turned about the hinge (site
+//             "rudder_hinge") by rudder_gain * delta (the angle is exaggerated, the size is not)
+//   map       bottom-left inset, top view (north up): the balloon's ground track and the desired orbit
+//             (the ground line world y = -y_d, frames.h) with 500 m grid lines
+//   text      top-left: t, y, y_d, y - y_d, delta, psi
+//
+// Coordinates: MuJoCo world (x east, y north, z up). The paper's y (south) and y_d are converted with
+// frames.h only. For float precision far from the origin (the balloon drifts ~250 km east in 10000 s)
+// the renderer shifts its scratch copy of the state east-west by a multiple of the ground texture's
+// period, so the picture is unchanged.
+//
+// The renderer owns a copy of the model (mj_copyModel): it may raise the offscreen buffer size and
+// change visual settings without touching the simulation's model, and it computes the kinematics of
+// the frame in its own mjData from the caller's qpos, so Render() takes the simulation's data const.
+#ifndef STRATOSAT_RENDER_FRAME_RENDERER_H_
+#define STRATOSAT_RENDER_FRAME_RENDERER_H_
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "render/offscreen_context.h"
+
+namespace stratosat {
+
+// what the text overlay shows, in the paper's coordinates (x east, y SOUTH, z down)
+struct Overlay {
+  double t = 0;                                           // simulated time [s]
+  double y = 0;                                           // balloon y [m]
+  double y_d = std::numeric_limits<double>::quiet_NaN();  // desired y [m]; NaN: none
+  double delta = 0;                                       // rudder deflection [rad]
+  double psi = 0;                                         // sail yaw [rad]
+};
+
+struct FrameStyle {
+  double rudder_gain = 10.0;         // drawn rudder angle / true delta [-] (1: true angle)
+  double overview_distance = 28000;  // overview camera distance from the tether midpoint [m]
+  double overview_azimuth = 60;      // [deg], MuJoCo free camera (90: looking north)
+  double overview_elevation = -12;   // [deg]
+  double map_half_height = 2500;     // map inset: half of the shown north-south extent [m]
+};
+
+class FrameRenderer {
+ public:
+  // the parts of the composite frame
+  enum View { kOverview = 0, kBalloon, kSail, kMap, kNumViews };
+
+  // m: the simulation's model (copied; bodies "balloon" and "sail", geom "rudder", site
+  // "rudder_hinge" required). width, height: frame size [pixels], even, >= 16. Creates its own
+  // OSMesa context. Throws std::runtime_error.
+  FrameRenderer(const mjModel* m, int width, int height, const FrameStyle& style = FrameStyle());
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  // renders the state in d (qpos, qvel, ctrl, time are read) with overlay o into rgb_top_down
+  // (width * height * 3 bytes, rows from the top); appends the balloon's ground point to the track
+  void Render(const mjData* d, const Overlay& o, std::vector<unsigned char>& rgb_top_down);
+
+  // forgets the ground track (a new run)
+  void ResetTrack() { track_.clear(); }
+
+  // pixel (column, row from the top) where the world point p_W appeared in view v in the last
+  // Render(); false if it was behind that view's camera or outside its rectangle
+  bool Project(View v, const double p_W[3], double* col, double* row) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  struct TrackPoint {
+    double x, y;  // balloon ground point, world [m]
+    double y_d;   // desired orbit, world y [m]; NaN: none
+  };
+
+  void UpdateKinematics(const mjData* d);
+  void RenderView(View v, const Overlay& o);
+  void AddOverviewDecor(const Overlay& o);
+  void AddSailDecor(const Overlay& o);
+  void AddMapDecor(const Overlay& o);
+  void AddTrack(double z, float width_px, bool overview);
+  void PlaceGround(const double lookat[3]);
+  void SetClip(double znear, double zfar);
+  mjvGeom* NewGeom();
+  void AddLine(const double a[3], const double b[3], float width_px, const float rgba[4],
+               const char* label = nullptr);
+  void AddSphere(const double p[3], double radius, const float rgba[4], const char* label);
+  mjrRect Rect(View v) const { return rects_[v]; }
+  double WorldX(double x_true) const { return x_true - shift_x_; }
+
+  int width_, height_;
+  FrameStyle style_;
+  std::unique_ptr<OffscreenContext> gl_;
+  mjModel* m_ = nullptr;  // the renderer's own copy
+  mjData* d_ = nullptr;   // scratch kinematics of the frame (shifted east-west by shift_x_)
+  mjvScene scn_;
+  mjvOption opt_;
+  mjrContext con_;
+  mjvCamera cam_[kNumViews];
+  mjvGLCamera glcam_[kNumViews];
+  mjrRect rects_[kNumViews];
+  bool rendered_[kNumViews] = {};
+  double shift_x_ = 0;       // world x subtracted from the scratch state [m]
+  double ground_period_ = 0;  // ground texture period along x and y [m]
+  double scale_ = 1;          // height / 720
+  int body_balloon_ = -1, body_sail_ = -1, geom_rudder_ = -1, geom_ground_ = -1, geom_tether_ = -1;
+  int site_hinge_ = -1, jnt_x_ = -1;
+  std::vector<TrackPoint> track_;
+};
+
+}  // namespace stratosat
+
+#endif  // STRATOSAT_RENDER_FRAME_RENDERER_H_

@@ -1,0 +1,37 @@
+// A headless OpenGL context for MuJoCo's renderer: OSMesa (Mesa's software rasterizer), no display,
+// no GPU.
+//
+// MuJoCo 2.2.2 renders into its own offscreen framebuffer object (mjFB_OFFSCREEN, sized by the
+// model's <visual><global offwidth offheight>), so the OSMesa buffer bound here only has to exist;
+// it is kept small. MuJoCo's GL loader finds OSMesaGetProcAddress in the process (this library links
+// libOSMesa), so mjr_makeContext works once a context of this class is current.
+//
+// An OpenGL context is current in one thread at a time: create, use and destroy it in one thread.
+#ifndef STRATOSAT_RENDER_OFFSCREEN_CONTEXT_H_
+#define STRATOSAT_RENDER_OFFSCREEN_CONTEXT_H_
+
+#include <vector>
+
+namespace stratosat {
+
+class OffscreenContext {
+ public:
+  // creates an RGBA context with a 24-bit depth and 8-bit stencil buffer bound to a width x height
+  // client buffer [pixels] and makes it current; throws std::runtime_error when OSMesa fails
+  explicit OffscreenContext(int width = 64, int height = 64);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  // makes this context current in the calling thread (cheap when it already is)
+  void MakeCurrent();
+
+ private:
+  void* ctx_ = nullptr;  // OSMesaContext, kept opaque so users need no GL headers
+  std::vector<unsigned char> buffer_;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace stratosat
+
+#endif  // STRATOSAT_RENDER_OFFSCREEN_CONTEXT_H_

@@ -1,0 +1,52 @@
+// A simulation rendered to an MP4: the video samples simulated time, the simulation steps at its own
+// step in between.
+//
+// Frame k shows the state at t_k = k * speed / fps [s] (speed: simulated seconds per video second),
+// for k = 0 .. n - 1 with n = max(1, ceil(duration * fps / speed)): 10000 s at the defaults (30 fps,
+// speed 250) is 1200 frames, 40 s of video.
+#ifndef STRATOSAT_RENDER_RENDER_RUN_H_
+#define STRATOSAT_RENDER_RENDER_RUN_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine_sim.h"
+#include "render/frame_renderer.h"
+
+namespace stratosat {
+
+struct RenderOptions {
+  std::string out = "out/video.mp4";
+  int width = 1280, height = 720;  // [pixels], even
+  double fps = 30;                 // video frame rate [1/s]
+  double speed = 250;              // simulated seconds per video second: 10000 s -> 40 s
+  bool progress = true;            // progress bar on stderr (only when stderr is a terminal)
+  FrameStyle style;                // what the frames look like
+  // optional: called with each frame (index k, simulated time [s], RGB rows from the top)
+  std::function<void(int, double, const std::vector<unsigned char>&)> on_frame;
+};
+
+struct RenderStats {
+  int frames = 0;             // frames written
+  double wall_s = 0;          // total wall time [s]
+  double render_s = 0;        // rendering and readback [s]
+  double encode_s = 0;        // handing frames to ffmpeg, and its finish [s]
+  double simulate_s = 0;      // advance() [s]
+};
+
+// Renders sim from its current state to duration [s] of simulated time into opts.out.
+//   advance(sim, t):  steps the simulation (at its own step) until sim.time() reaches t [s]
+//   overlay(sim):     the numbers shown for the current state (Overlay: t, y, y_d, delta, psi)
+// Creates the output's folder if needed. Throws InputError for bad options, std::runtime_error when
+// ffmpeg is missing or fails; the output then does not exist.
+RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, double)>& advance,
+                      const std::function<Overlay(EngineSim&)>& overlay, double duration,
+                      const RenderOptions& opts);
+
+// "WxH" -> width, height; throws InputError naming the accepted form
+void ParseSize(const std::string& text, int* width, int* height);
+
+}  // namespace stratosat
+
+#endif  // STRATOSAT_RENDER_RENDER_RUN_H_

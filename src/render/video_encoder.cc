@@ -1,0 +1,140 @@
+#include "render/video_encoder.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+namespace stratosat {
+
+namespace {
+
+// single-quoted for /bin/sh: every ' becomes '\''
+std::string ShellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+std::string TempPath(const std::string& out) {
+  const std::string ext = ".mp4";
+  const bool has_ext = out.size() >= ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0;
+  return (has_ext ? out.substr(0, out.size() - ext.size()) : out) + ".tmp.mp4";
+}
+
+}  // namespace
+
+std::string FindProgram(const std::string& name) {
+  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "/usr/local/bin:/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    const std::string p = (dir.empty() ? "." : dir) + "/" + name;
+    if (access(p.c_str(), X_OK) == 0) return p;
+  }
+  return "";
+}
+
+void WriteImage(const std::string& path, const unsigned char* rgb, int width, int height,
+                int out_width, int out_height) {
+  const std::string ffmpeg = FindProgram("ffmpeg");
+  if (ffmpeg.empty()) throw std::runtime_error("the ffmpeg program was not found on PATH");
+  std::ostringstream cmd;
+  cmd << ShellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x"
+      << height << " -i - -frames:v 1";
+  if (out_width > 0 && out_height > 0) {
+    cmd << " -vf scale=" << out_width << ":" << out_height << ":flags=area";
+  }
+  cmd << " " << ShellQuote(path);
+  void (*old)(int) = std::signal(SIGPIPE, SIG_IGN);
+  FILE* p = popen(cmd.str().c_str(), "w");
+  const size_t n = static_cast<size_t>(width) * height * 3;
+  const bool wrote = p && std::fwrite(rgb, 1, n, p) == n;
+  const int status = p ? pclose(p) : -1;
+  std::signal(SIGPIPE, old);
+  if (!wrote || status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("ffmpeg could not write the image " + path);
+  }
+}
+
+VideoEncoder::VideoEncoder(const std::string& out, int width, int height, double fps)
+    : out_(out), tmp_(TempPath(out)), width_(width), height_(height) {
+  if (width < 16 || height < 16 || width % 2 || height % 2) {
+    throw std::runtime_error("video size must be even and at least 16x16 (H.264 yuv420p), got " +
+                             std::to_string(width) + "x" + std::to_string(height));
+  }
+  if (!(fps > 0) || !std::isfinite(fps) || fps > 1000) {
+    throw std::runtime_error("video frame rate must be in (0, 1000] frames per second");
+  }
+  const std::string ffmpeg = FindProgram("ffmpeg");
+  if (ffmpeg.empty()) {
+    throw std::runtime_error(
+        "the ffmpeg program was not found on PATH; it encodes the video (install it, e.g. "
+        "`apt-get install ffmpeg`)");
+  }
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << ShellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x"
+      << height << " -r " << fps
+      << " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -movflags +faststart -f mp4 "
+      << ShellQuote(tmp_);
+  old_sigpipe_ = std::signal(SIGPIPE, SIG_IGN);
+  pipe_ = popen(cmd.str().c_str(), "w");
+  if (!pipe_) {
+    std::signal(SIGPIPE, old_sigpipe_);
+    throw std::runtime_error("could not start ffmpeg: " + std::string(std::strerror(errno)));
+  }
+}
+
+VideoEncoder::~VideoEncoder() {
+  if (pipe_) Abort();
+}
+
+void VideoEncoder::WriteFrame(const unsigned char* rgb) {
+  if (!pipe_) throw std::runtime_error("VideoEncoder: WriteFrame after Close");
+  const size_t n = static_cast<size_t>(width_) * height_ * 3;
+  if (std::fwrite(rgb, 1, n, pipe_) != n) {
+    Abort();
+    throw std::runtime_error("ffmpeg stopped accepting frames while writing " + out_ +
+                             " (see its message above)");
+  }
+  ++frames_;
+}
+
+void VideoEncoder::Close() {
+  if (!pipe_) return;
+  const int status = pclose(pipe_);
+  pipe_ = nullptr;
+  std::signal(SIGPIPE, old_sigpipe_);
+  if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::remove(tmp_.c_str());
+    throw std::runtime_error("ffmpeg failed to encode " + out_ + " (exit status " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  }
+  if (std::rename(tmp_.c_str(), out_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp_.c_str());
+    throw std::runtime_error("could not rename " + tmp_ + " to " + out_ + ": " + why);
+  }
+}
+
+void VideoEncoder::Abort() {
+  if (pipe_) pclose(pipe_);
+  pipe_ = nullptr;
+  std::signal(SIGPIPE, old_sigpipe_);
+  std::remove(tmp_.c_str());
+}
+
+}  // namespace stratosat

@@ -1,0 +1,37 @@
+#include "tether_control.h"
+
+#include <cmath>
+
+namespace stratosat {
+
+SailForceDemand TetherControl(const LagrangeModel& model, const ControllerConfig& c, const Vec6& q,
+                              const Vec6& qd, const TetherReference& ref) {
+  const Params& p = model.params();
+  const Mat6 H = model.MassMatrix(q);
+  const Vec6 n = model.Bias(q, qd);
+  const Vec3 v_B = {qd[kX], qd[kY], qd[kZ]};
+  // balloon drag (delta and the sail's yaw do not enter it)
+  const AeroLoads aero = ComputeAero(p, v_B, v_B, 0.0, 0.0);
+
+  // eq. (8): H1, N1_bar, b1_bar
+  const Eigen::Matrix<double, 5, 5> H1 = H.topLeftCorner<5, 5>();
+  Vec5 N1 = n.head<5>();
+  N1[kX] -= aero.A_B[0];
+  N1[kY] -= aero.A_B[1];
+  Vec5 b1 = Vec5::Zero();
+  b1[kY] = 1.0;
+  b1[kBeta] = p.l * std::cos(q[kBeta]);
+
+  // eq. (10) with one factorization: c^T H1^-1 x = (H1^-1 x)[beta]
+  const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(H1);
+  const Vec5 Hinv_N1 = ldlt.solve(N1);
+  const Vec5 Hinv_b1 = ldlt.solve(b1);
+  SailForceDemand out;
+  out.delta2 = ref.beta_d_ddot + c.k_d2 * (ref.beta_d_dot - qd[kBeta]) +
+               c.k_p2 * (ref.beta_d - q[kBeta]);
+  out.A_S_d = (Hinv_N1[kBeta] + out.delta2) / Hinv_b1[kBeta];
+  out.q1dd = Hinv_b1 * out.A_S_d - Hinv_N1;
+  return out;
+}
+
+}  // namespace stratosat
