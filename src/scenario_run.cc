@@ -1,5 +1,6 @@
 #include "scenario_run.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -25,13 +26,25 @@ constexpr double kMaxTetherAngle = 1.2;    // [rad] |alpha|, |beta|
 constexpr double kMaxAltitude = 60000.0;   // [m] balloon
 constexpr double kMaxYawRate = 50.0;       // [rad/s] sail spinning
 
+// one CSV row; every number in its shortest form that reads back to the same double
 void WriteRow(std::ostream& out, const Sample& s) {
-  out << s.t;
-  for (int i = 0; i < 6; ++i) out << ',' << s.s.q[i];
-  for (int i = 0; i < 6; ++i) out << ',' << s.s.qd[i];
-  out << ',' << s.delta << ',' << s.y_d << ',' << s.beta_d << ',' << s.psi_d << ',' << s.aero.beta_S
-      << ',' << s.aero.V_S << ',' << s.aero.A_B[0] << ',' << s.aero.A_B[1] << ',' << s.aero.A_S[0]
-      << ',' << s.aero.A_S[1] << ',' << s.aero.A_R[0] << ',' << s.aero.A_R[1] << '\n';
+  const double v[25] = {s.t,        s.s.q[0],    s.s.q[1],    s.s.q[2],    s.s.q[3],
+                        s.s.q[4],   s.s.q[5],    s.s.qd[0],   s.s.qd[1],   s.s.qd[2],
+                        s.s.qd[3],  s.s.qd[4],   s.s.qd[5],   s.delta,     s.y_d,
+                        s.beta_d,   s.psi_d,     s.aero.beta_S, s.aero.V_S, s.aero.A_B[0],
+                        s.aero.A_B[1], s.aero.A_S[0], s.aero.A_S[1], s.aero.A_R[0], s.aero.A_R[1]};
+  char buf[25 * 32];
+  char* p = buf;
+  for (int i = 0; i < 25; ++i) {
+    if (i > 0) *p++ = ',';
+    if (std::isnan(v[i])) {
+      *p++ = 'n', *p++ = 'a', *p++ = 'n';
+    } else {
+      p = std::to_chars(p, buf + sizeof buf, v[i]).ptr;
+    }
+  }
+  *p++ = '\n';
+  out.write(buf, p - buf);
 }
 
 }  // namespace

@@ -24,3 +24,12 @@ set(STRATOSAT_PLOT_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplot
 target_compile_definitions(plot_test PRIVATE STRATOSAT_PLOT_PYTHON="${STRATOSAT_PLOT_PYTHON}")
 # ---- end rendering and plotting --------------------------------------------------------------
 stratosat_test(engine_vs_analytic_test stratosat_validation)
+stratosat_test(force_callbacks_test stratosat_engine)
+stratosat_test(commands_test stratosat_app)
+
+# hierarchical controller, one test file per level
+stratosat_test(trajectory_test stratosat_control)
+stratosat_test(balloon_tracking_test stratosat_control)
+stratosat_test(tether_control_test stratosat_control)
+stratosat_test(sail_yaw_reference_test stratosat_control)
+stratosat_test(yaw_control_test stratosat_control)

@@ -1,4 +1,5 @@
-// Tests of the model check and coordinate map (src/engine_model.cc) and of EngineSim's loading errors.
+// Tests of the model check and coordinate map (src/engine_model.cc) and of EngineSim's loading
+// errors.
 //
 // ResolveModel must accept the generated model and reject any MJCF that differs in a way the
 // physics code depends on, naming the element at fault. Each bad model is the generated MJCF with
@@ -146,8 +147,7 @@ TEST(EngineModelTest, RejectsModelsThatDifferFromTheExpectedStructure) {
                    "joint2=\"tether_beta\" polycoef=\"0 -1 0 0 0\""),
        "equality"},
       {"no nuserdata", ReplaceOnce(good, "  <size nuserdata=\"1\"/>\n", ""), "size nuserdata"},
-      {"no rudder actuator", RemoveBlock(good, "  <actuator>", "</actuator>\n"),
-       "actuator rudder"},
+      {"no rudder actuator", RemoveBlock(good, "  <actuator>", "</actuator>\n"), "actuator rudder"},
   };
   for (const BadModel& c : cases) {
     SCOPED_TRACE(c.name);
@@ -163,7 +163,8 @@ TEST(EngineModelTest, RejectsModelsThatDifferFromTheExpectedStructure) {
       const std::string msg = e.what();
       std::cout << "[" << c.name << "] " << msg << "\n";
       EXPECT_NE(msg.find(f.path()), std::string::npos) << msg;
-      EXPECT_NE(msg.find(c.element), std::string::npos) << "expected " << c.element << " in " << msg;
+      EXPECT_NE(msg.find(c.element), std::string::npos)
+          << "expected " << c.element << " in " << msg;
     }
     // EngineSim gives the same error for the same file (and frees the model: run under ASan to see)
     try {

@@ -1,13 +1,11 @@
 // MuJoCo (EngineSim) against the analytic Lagrange model (LagrangeModel), through src/validation.h.
 //
-// First term by term at seeded random states (mass matrix H, bias n, generalized force Q, q''), then
-// whole trajectories (open loop, 2000 s), then conservation laws of the engine alone with aero off
-// (pendulum period, energy, centre-of-inertia altitude). Two contrast cases show that the checks can
-// fail: Table 1's rounded buoyancy makes the centre of inertia climb by the hand-computed amount,
-// and a 1 % error in one parameter of the analytic model is caught by the mass-matrix comparison.
-// Error measures are validation.h's unit-free norms (D = diag(H)).
-#include "validation.h"
-
+// First term by term at seeded random states (mass matrix H, bias n, generalized force Q, q''),
+// then whole trajectories (open loop, 2000 s), then conservation laws of the engine alone with aero
+// off (pendulum period, energy, centre-of-inertia altitude). Two contrast cases show that the
+// checks can fail: Table 1's rounded buoyancy makes the centre of inertia climb by the
+// hand-computed amount, and a 1 % error in one parameter of the analytic model is caught by the
+// mass-matrix comparison. Error measures are validation.h's unit-free norms (D = diag(H)).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,6 +19,7 @@
 #include "engine_sim.h"
 #include "lagrange_model.h"
 #include "params.h"
+#include "validation.h"
 
 namespace stratosat {
 namespace {
@@ -148,8 +147,8 @@ TEST(EngineVsAnalyticTest, EnergyAndCentreOfInertiaConserved) {
   // m_B + m') cannot move; 1 mm is the foundation issue's bound, rounding of 3.5e4 m is ~1e-11 m
   EXPECT_LE(r.com_altitude_drift_m, 1e-3);
   // the balloon itself moves (the sail rises and falls as the tether swings through vertical):
-  // physical, bounded by the kinematic amplitude (M_e l / M_T)(1 - cos(0.01)^2) = 0.0225 m, plus the
-  // 1 mm of the invariant
+  // physical, bounded by the kinematic amplitude (M_e l / M_T)(1 - cos(0.01)^2) = 0.0225 m, plus
+  // the 1 mm of the invariant
   const double amplitude = p.EndMass() * p.l / p.TotalMass() * (1.0 - std::pow(std::cos(0.01), 2));
   Report("balloon_altitude_kinematic_amplitude_m", amplitude);
   EXPECT_LT(r.balloon_altitude_excursion_m, amplitude + 1e-3);
@@ -163,8 +162,8 @@ TEST(EngineVsAnalyticTest, RoundedBuoyancyMakesTheCentreOfInertiaClimb) {
   const ConservationResult r = Conservation(p, kDuration, kDt);
   // By hand: the only net external force on the system is F = B - W = 0.325 N upward (aero off; the
   // level-hinge constraints are internal). The z slide carries the whole system, so its equation is
-  // the vertical momentum balance d/dt[(m_B + m') z_B' + m_T z_T' + m_S z_S'] = F, i.e. the centre of
-  // inertia (weights m_B + m', m_T, m_S; total M_T = 6757.5 kg) accelerates at a = F / M_T and,
+  // the vertical momentum balance d/dt[(m_B + m') z_B' + m_T z_T' + m_S z_S'] = F, i.e. the centre
+  // of inertia (weights m_B + m', m_T, m_S; total M_T = 6757.5 kg) accelerates at a = F / M_T and,
   // from rest, climbs h(t) = a t^2 / 2 = 0.325 N / (6757.5 kg) * (2000 s)^2 / 2 = 96.19 m.
   const double F = p.B - p.Weight();
   const double a = F / p.TotalMass();
@@ -178,8 +177,8 @@ TEST(EngineVsAnalyticTest, RoundedBuoyancyMakesTheCentreOfInertiaClimb) {
   // the conservation check above (1 mm) would fail by five orders of magnitude
   EXPECT_GT(r.com_altitude_drift_m, 1.0);
   // within 1 %: the foundation issue's bound for a hand calculation. The motion of the centre of
-  // inertia is exactly parabolic and RK4 integrates a constant acceleration exactly, so the measured
-  // agreement is far better (rounding only)
+  // inertia is exactly parabolic and RK4 integrates a constant acceleration exactly, so the
+  // measured agreement is far better (rounding only)
   EXPECT_LT(rel, 0.01);
 }
 

@@ -103,9 +103,9 @@ TEST(MjcfBuilderTest, BodyMassesSumToSystemMass) {
   std::cout.precision(17);
   std::cout << "sum of body masses " << total << " kg, m_B + m_T + m_S = " << want
             << " kg, difference " << total - want << " kg\n";
-  // the sail's m_S is split into (m_S - 1e-9) on the gimbal and 1e-9 on the yaw body (kYawBodyMass);
-  // re-adding them and summing four numbers below 5e3 kg rounds by a few ulps of 4542 kg (~1e-12
-  // kg); 1e-10 kg is a margin of 100 and a million times below the split itself
+  // the sail's m_S is split into (m_S - 1e-9) on the gimbal and 1e-9 on the yaw body
+  // (kYawBodyMass); re-adding them and summing four numbers below 5e3 kg rounds by a few ulps of
+  // 4542 kg (~1e-12 kg); 1e-10 kg is a margin of 100 and a million times below the split itself
   EXPECT_NEAR(total, want, 1e-10);
   EXPECT_DOUBLE_EQ(m->body_mass[Body(m.get(), mjcf_names::kBalloon)], p.m_B);
   EXPECT_DOUBLE_EQ(m->body_mass[Body(m.get(), mjcf_names::kTether)], p.m_T);
@@ -215,7 +215,8 @@ TEST(MjcfBuilderTest, TetherAnglesMoveTheSailAsThePaperSays) {
   d->qpos[m->jnt_qposadr[Joint(m.get(), mjcf_names::kBeta)]] = b;
   mj_forward(m.get(), d.get());
   const int s = Body(m.get(), mjcf_names::kSail);
-  const Vec3 e_W = PaperToWorld({-std::sin(a) * std::cos(b), std::sin(b), std::cos(a) * std::cos(b)});
+  const Vec3 e_W =
+      PaperToWorld({-std::sin(a) * std::cos(b), std::sin(b), std::cos(a) * std::cos(b)});
   std::cout << "sail at (" << d->xpos[3 * s] << ", " << d->xpos[3 * s + 1] << ", "
             << d->xpos[3 * s + 2] << ") m\n";
   for (int k = 0; k < 3; ++k) {

@@ -2,8 +2,8 @@
 //
 // The committed models/params.toml must load and hold Table 1 of the paper; every kind of bad input
 // must be rejected with an InputError that tells the user which file, which key, and (where a range
-// applies) what is accepted. Bad inputs are made by mutating the committed file's text, so each case
-// differs from a known-good file in exactly one place.
+// applies) what is accepted. Bad inputs are made by mutating the committed file's text, so each
+// case differs from a known-good file in exactly one place.
 #include "params.h"
 
 #include <gtest/gtest.h>
@@ -111,15 +111,15 @@ TEST(ParamsTest, BuoyancyIsExactBalance) {
   // (3.6e-12 N), plus the decimal inputs' own representation error (~1e-16 relative): ~1e-11 N.
   // 1e-9 N leaves a factor 100 and is still 3e8 times smaller than Table 1's 0.325 N rounding
   EXPECT_NEAR(p.B, 44039.675, 1e-9);
-  // the loader fills B with Weight() itself: exactly the same operations, so exactly the same double
+  // the loader fills B with Weight() itself: exactly the same operations, so exactly the same
+  // double
   EXPECT_EQ(p.B, p.Weight());
   EXPECT_NEAR(p.B, hand, 1e-9);  // same bound as above
 }
 
 TEST(ParamsTest, NumericBuoyancyOverridesBalance) {
   const std::string good = ReadFile(kParamsPath);
-  const Params p =
-      ParseParams(ReplaceOnce(good, "B = \"balance\"", "B = 44040.0"), "test.toml");
+  const Params p = ParseParams(ReplaceOnce(good, "B = \"balance\"", "B = 44040.0"), "test.toml");
   EXPECT_EQ(p.B, 44040.0);
   EXPECT_FALSE(p.B_is_balance);
   // an integer is a number too
@@ -149,8 +149,8 @@ struct BadCase {
   const char* name;
   const char* from;  // text of the good file to replace
   const char* to;
-  std::string key;   // what the message must name (section.key, or "line N" for syntax errors)
-  bool accepted;     // the message must say what is accepted
+  std::string key;  // what the message must name (section.key, or "line N" for syntax errors)
+  bool accepted;    // the message must say what is accepted
 };
 
 std::string SafeName(const std::string& s) {

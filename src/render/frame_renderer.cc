@@ -207,7 +207,8 @@ void FrameRenderer::Render(const mjData* d, const Overlay& o, std::vector<unsign
   // read back (OpenGL rows are bottom-up)
   const size_t row = static_cast<size_t>(width_) * 3;
   rgb.resize(row * height_);
-  std::vector<unsigned char> up(rgb.size());
+  std::vector<unsigned char>& up = readback_;
+  up.resize(rgb.size());
   mjr_readPixels(up.data(), nullptr, rects_[kOverview], &con_);
   for (int r = 0; r < height_; ++r) {
     std::memcpy(rgb.data() + row * r, up.data() + row * (height_ - 1 - r), row);

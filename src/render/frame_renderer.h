@@ -119,6 +119,7 @@ class FrameRenderer {
   int body_balloon_ = -1, body_sail_ = -1, geom_rudder_ = -1, geom_ground_ = -1, geom_tether_ = -1;
   int site_hinge_ = -1, jnt_x_ = -1;
   std::vector<TrackPoint> track_;
+  std::vector<unsigned char> readback_;  // OpenGL's bottom-up rows
 };
 
 }  // namespace stratosat

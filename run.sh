@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The main command of README.md: installs what is missing, builds, and reproduces the paper's
+# orbit change (Xu & Huo 2014, Sec. 4): out/paper_orbit_change/{timeseries.csv, summary.json,
+# fig2.png, fig2.svg, fig2.pdf, video.mp4}. Extra arguments go to `stratosat run`.
+set -euo pipefail
+cd "$(dirname "$0")"
+bash tools/setup.sh
+out=out/paper_orbit_change
+./build/stratosat run scenarios/paper_orbit_change.toml --out "$out" "$@"
+/usr/bin/python3 tools/plot_fig2.py "$out/timeseries.csv" --out "$out"
+if ./build/stratosat help render >/dev/null 2>&1 || ./build/stratosat render --help >/dev/null 2>&1; then
+  ./build/stratosat render scenarios/paper_orbit_change.toml --out "$out/video.mp4"
+fi
+echo "outputs in $out/"
