@@ -145,7 +145,10 @@ double EngineSim::PotentialEnergy() {
   };
   const double zB = z_P(ctx_.idx.body_balloon), zT = z_P(ctx_.idx.body_tether),
                zS = z_P(ctx_.idx.body_sail_gimbal);
-  return -p.m_B * p.g_B * zB - p.m_T * p.g_T * zT - p.m_S * p.g_S * zS + p.B * zB;
+  // V = -m_B g_B z_B - m_T g_T z_T - m_S g_S z_S + B z_B, grouped as (B - W) z_B minus the
+  // tether's and sail's weights times their heights relative to the balloon: the large m g z terms
+  // at z = -35 km would otherwise cancel in floating point (|V| ~ 1e9 J against swings of ~1e3 J)
+  return (p.B - p.Weight()) * zB - p.m_T * p.g_T * (zT - zB) - p.m_S * p.g_S * (zS - zB);
 }
 
 AeroLoads EngineSim::Aero() {

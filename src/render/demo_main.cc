@@ -59,6 +59,11 @@ int main(int argc, char** argv) {
       throw InputError("command line", "--delta", "out of range",
                        "|delta| <= rudder.delta_max = " + std::to_string(p.delta_max) + " rad");
     }
+    if (o.style.title.empty()) {
+      char title[128];
+      std::snprintf(title, sizeof title, "open loop, delta = %g rad (render demo)", delta);
+      o.style.title = title;
+    }
     EngineSim sim(p, dt);
     State s;
     s.q << 0.0, 1000.0, -35000.0, 0.01, 0.01, 0.0;

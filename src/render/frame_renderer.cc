@@ -25,12 +25,16 @@ constexpr float kTrackRgba[4] = {1.0f, 0.92f, 0.2f, 1.0f};
 constexpr float kOrbitRgba[4] = {0.2f, 1.0f, 0.45f, 1.0f};
 constexpr float kGridRgba[4] = {0.75f, 0.78f, 0.72f, 0.55f};
 constexpr float kRudderRgba[4] = {0.9f, 0.08f, 0.08f, 1.0f};
-constexpr float kGhostAlpha = 0.3f;  // the MJCF rudder (fixed at delta = 0), translucent
+constexpr float kGhostRgba[4] = {0.8f, 0.8f, 0.85f, 0.35f};  // the MJCF rudder, fixed at delta = 0
+constexpr float kWindRgba[4] = {0.55f, 0.85f, 1.0f, 1.0f};
+constexpr float kInvisible[4] = {0, 0, 0, 0};
 
 // lengths of the decor, as fractions of the view's camera distance [-]
 constexpr double kBalloonMarker = 0.011;  // overview balloon marker radius
 constexpr double kSailMarker = 0.008;     // overview sail marker radius
-constexpr double kHeadingArrow = 0.07;    // overview sail heading arrow length
+constexpr double kHeadingArrow = 0.12;    // overview sail heading arrow length
+constexpr double kWindPerMps = 0.01;      // overview wind arrow length per m/s of wind [1/(m/s)]
+constexpr double kWindRadius = 0.0025;    // overview wind arrow shaft radius
 constexpr double kMapMarker = 0.012;      // map markers radius
 
 // clip planes of the views [m]: overview sees 200 km of ground, the close-ups 2 km
@@ -82,6 +86,7 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
   m_->vis.global.offwidth = std::max(m_->vis.global.offwidth, width);
   m_->vis.global.offheight = std::max(m_->vis.global.offheight, height);
   m_->vis.quality.shadowsize = 0;
+  m_->vis.quality.offsamples = std::max(0, style.multisamples);
   d_ = mj_makeData(m_);
   try {
     body_balloon_ = RequireId(m_, mjOBJ_BODY, mjcf_names::kBalloon, "body");
@@ -107,8 +112,21 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
     if (mat >= 0 && m_->mat_texrepeat[2 * mat] > 0 && !m_->mat_texuniform[mat]) {
       ground_period_ = 2.0 * size_x / m_->mat_texrepeat[2 * mat];
     }
-    // a coarse tessellation: the plane is lit by directional lights only, a fine grid costs time
-    m_->geom_size[3 * geom_ground_ + 2] = size_x / 8;
+    // reach the overview's far clip plane (the texture keeps its period), and a coarse
+    // tessellation: the plane is lit by directional lights only, a fine grid costs time
+    const double grow = std::max(1.0, kOverviewFar / size_x);
+    m_->geom_size[3 * geom_ground_] *= grow;
+    m_->geom_size[3 * geom_ground_ + 1] *= grow;
+    if (mat >= 0) {
+      m_->mat_texrepeat[2 * mat] *= grow;
+      m_->mat_texrepeat[2 * mat + 1] *= grow;
+    }
+    m_->geom_size[3 * geom_ground_ + 2] = m_->geom_size[3 * geom_ground_] / 8;
+    // haze over the distant ground, the colour of the sky's lower part
+    m_->vis.map.fogstart = static_cast<float>(60e3 / m_->stat.extent);
+    m_->vis.map.fogend = static_cast<float>(kOverviewFar / m_->stat.extent);
+    const float fog[4] = {0.33f, 0.45f, 0.66f, 1.0f};
+    std::memcpy(m_->vis.rgba.fog, fog, sizeof fog);
   } else {
     geom_ground_ = -1;
   }
@@ -204,6 +222,12 @@ void FrameRenderer::Render(const mjData* d, const Overlay& o, std::vector<unsign
               "time t\nballoon y (south)\ndesired y_d\nerror y - y_d\nrudder delta\nsail yaw psi",
               values, &con_);
 
+  if (!style_.title.empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT,
+                {0, 0, rects_[kBalloon].left - border - 4, height_}, style_.title.c_str(), nullptr,
+                &con_);
+  }
+
   // read back (OpenGL rows are bottom-up)
   const size_t row = static_cast<size_t>(width_) * 3;
   rgb.resize(row * height_);
@@ -248,10 +272,10 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
       const mjtNum* gr = d_->geom_xpos + 3 * geom_rudder_;
       for (int i = 0; i < 3; ++i) cam.lookat[i] = 0.5 * (ps[i] + gr[i]);
       const double heading = std::atan2(R[3], R[0]);  // x_S in world, from east toward north
-      cam.distance = 6.5;
+      cam.distance = 5.8;
       cam.azimuth = heading * kRadToDeg + 90.0;
       cam.elevation = -60;
-      std::snprintf(title, sizeof title, "sail + rudder, true scale (rudder angle drawn %gx)",
+      std::snprintf(title, sizeof title, "sail + rudder, true scale\nrudder angle drawn %gx",
                     style_.rudder_gain);
       break;
     }
@@ -288,6 +312,9 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
       break;
   }
   SetClip(znear, zfar);
+  // the skybox is a full-screen textured pass, about a third of a frame's cost: the overview only
+  scn_.flags[mjRND_SKYBOX] = v == kOverview && !getenv("STRAT_NOSKY");
+  scn_.flags[mjRND_FOG] = v == kOverview && geom_ground_ >= 0;
   glcam_[v] = mjv_averageCamera(scn_.camera, scn_.camera + 1);
   mjr_render(rects_[v], &scn_, &con_);
   rendered_[v] = true;
@@ -299,15 +326,37 @@ void FrameRenderer::AddOverviewDecor(const Overlay&) {
   const mjtNum* ps = d_->xpos + 3 * body_sail_;
   const double D = cam_[kOverview].distance;
   AddLine(pb, ps, 2.5f * scale_, kTetherRgba);
-  const double ground[3] = {pb[0], pb[1], 5.0};
-  AddLine(pb, ground, 1.0f * scale_, kPlumbRgba);
-  AddSphere(pb, kBalloonMarker * D, kBalloonRgba, "  balloon (35 km)");
-  AddSphere(ps, kSailMarker * D, kSailRgba, "  sail (20 km)");
+  // dashed plumb line from the balloon to its ground point
+  constexpr int kDashes = 40;
+  for (int i = 0; i < kDashes; ++i) {
+    const double f0 = (i + 0.0) / kDashes, f1 = (i + 0.5) / kDashes;
+    const double a[3] = {pb[0], pb[1], pb[2] * (1 - f0)}, b[3] = {pb[0], pb[1], pb[2] * (1 - f1)};
+    AddLine(a, b, 1.0f * scale_, kPlumbRgba);
+  }
+  AddSphere(pb, kBalloonMarker * D, kBalloonRgba, "  balloon");
+  AddSphere(ps, kSailMarker * D, kSailRgba, "  sail");
   // the sail's heading x_S
   const mjtNum* R = d_->xmat + 9 * body_sail_;
   const double L = kHeadingArrow * D;
   const double tip[3] = {ps[0] + L * R[0], ps[1] + L * R[3], ps[2] + L * R[6]};
   AddLine(ps, tip, 3.0f * scale_, kSailRgba);
+  // winds (toward east), left of the system as seen by the camera
+  const double az = cam_[kOverview].azimuth / kRadToDeg;
+  const double left[2] = {-std::sin(az), std::cos(az)};  // camera's left, horizontal
+  const double winds[2] = {style_.wind_balloon, style_.wind_sail};
+  const mjtNum* at[2] = {pb, ps};
+  for (int k = 0; k < 2; ++k) {
+    if (!std::isfinite(winds[k]) || winds[k] <= 0) continue;
+    const double len = kWindPerMps * D * winds[k];
+    const double off = 0.12 * D + len;
+    const double a[3] = {at[k][0] + off * left[0], at[k][1] + off * left[1], at[k][2]};
+    const double b[3] = {a[0] + len, a[1], a[2]};
+    AddArrow(a, b, kWindRadius * D, kWindRgba);
+    char label[64];
+    std::snprintf(label, sizeof label, "wind %.0f m/s", winds[k]);
+    const double lp[3] = {a[0], a[1], a[2] + 0.02 * D};
+    AddLabel(lp, label);
+  }
   AddTrack(5.0, 2.0f * scale_, true);
 }
 
@@ -316,7 +365,7 @@ void FrameRenderer::AddSailDecor(const Overlay& o) {
   for (int i = 0; i < scn_.ngeom; ++i) {
     mjvGeom& g = scn_.geoms[i];
     if (g.objtype != mjOBJ_GEOM) continue;
-    if (g.objid == geom_rudder_) g.rgba[3] = kGhostAlpha;
+    if (g.objid == geom_rudder_) std::memcpy(g.rgba, kGhostRgba, sizeof kGhostRgba);
     if (g.objid == geom_tether_ && g.type == mjGEOM_CAPSULE) {
       g.size[0] = g.size[1] = static_cast<float>(kSailViewTetherRadius);
     }
@@ -366,8 +415,14 @@ void FrameRenderer::AddMapDecor(const Overlay&) {
   const mjtNum* ps = d_->xpos + 3 * body_sail_;
   const double r = kMapMarker * cam.distance;
   const double gb[3] = {pb[0], pb[1], 3.0}, gs[3] = {ps[0], ps[1], 3.0};
-  AddSphere(gb, r, kBalloonRgba, " balloon");
-  AddSphere(gs, 0.7 * r, kSailRgba, " sail");
+  AddSphere(gb, r, kBalloonRgba, nullptr);
+  AddSphere(gs, 0.7 * r, kSailRgba, nullptr);
+  // labels beside the markers: the balloon's on the north side, the sail's on the south side
+  const double side = gs[1] <= gb[1] ? 1.0 : -1.0;
+  const double lb[3] = {gb[0] + 1.5 * r, gb[1] + side * 3 * r, 4.0};
+  const double ls[3] = {gs[0] + 1.5 * r, gs[1] - side * 3 * r, 4.0};
+  AddLabel(lb, "balloon");
+  AddLabel(ls, "sail");
 }
 
 void FrameRenderer::AddTrack(double z, float width_px, bool overview) {
@@ -458,6 +513,31 @@ void FrameRenderer::AddSphere(const double p[3], double radius, const float rgba
   g->category = mjCAT_DECOR;
   g->emission = 0.35f;
   if (label) std::snprintf(g->label, sizeof g->label, "%s", label);
+}
+
+void FrameRenderer::AddArrow(const double a[3], const double b[3], double radius,
+                             const float rgba[4]) {
+  double dir[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double len = mju_normalize3(dir);
+  if (len < 1e-9) return;
+  mjvGeom* g = NewGeom();
+  if (!g) return;
+  // an arrow runs from pos along its z axis for size[2]
+  const double size[3] = {radius, radius, len};
+  mjv_initGeom(g, mjGEOM_ARROW, size, a, nullptr, rgba);
+  FrameFromZ(dir, g->mat);
+  g->category = mjCAT_DECOR;
+  g->emission = 0.3f;
+}
+
+void FrameRenderer::AddLabel(const double p[3], const char* label) {
+  // an invisible point that carries the text
+  mjvGeom* g = NewGeom();
+  if (!g) return;
+  const double size[3] = {1e-3, 1e-3, 1e-3};
+  mjv_initGeom(g, mjGEOM_SPHERE, size, p, nullptr, kInvisible);
+  g->category = mjCAT_DECOR;
+  std::snprintf(g->label, sizeof g->label, "%s", label);
 }
 
 bool FrameRenderer::Project(View v, const double p_W[3], double* col, double* row) const {

@@ -30,6 +30,7 @@
 #include <array>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "render/offscreen_context.h"
@@ -51,6 +52,11 @@ struct FrameStyle {
   double overview_azimuth = 60;      // [deg], MuJoCo free camera (90: looking north)
   double overview_elevation = -12;   // [deg]
   double map_half_height = 2500;     // map inset: half of the shown north-south extent [m]
+  int multisamples = 0;              // anti-aliasing samples (4: smoother edges, ~2.5x the time)
+  // winds toward east at the balloon and at the sail [m/s], drawn as arrows; NaN: not drawn
+  double wind_balloon = std::numeric_limits<double>::quiet_NaN();
+  double wind_sail = std::numeric_limits<double>::quiet_NaN();
+  std::string title;  // shown at the top of the frame (e.g. the scenario), may be empty
 };
 
 class FrameRenderer {
@@ -98,6 +104,8 @@ class FrameRenderer {
   void AddLine(const double a[3], const double b[3], float width_px, const float rgba[4],
                const char* label = nullptr);
   void AddSphere(const double p[3], double radius, const float rgba[4], const char* label);
+  void AddArrow(const double a[3], const double b[3], double radius, const float rgba[4]);
+  void AddLabel(const double p[3], const char* label);
   mjrRect Rect(View v) const { return rects_[v]; }
   double WorldX(double x_true) const { return x_true - shift_x_; }
 

@@ -73,7 +73,10 @@ RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, doubl
   const double dt_frame = opts.speed / opts.fps;
   const int n = std::max(1, static_cast<int>(std::ceil(duration / dt_frame - 1e-9)));
   const double t_start = sim.time();
-  FrameRenderer renderer(sim.model(), opts.width, opts.height, opts.style);
+  FrameStyle style = opts.style;
+  if (std::isnan(style.wind_balloon)) style.wind_balloon = sim.params().V35;
+  if (std::isnan(style.wind_sail)) style.wind_sail = sim.params().V20;
+  FrameRenderer renderer(sim.model(), opts.width, opts.height, style);
   VideoEncoder encoder(opts.out, opts.width, opts.height, opts.fps);
   const bool bar = opts.progress && isatty(STDERR_FILENO);
   std::vector<unsigned char> rgb;
