@@ -88,3 +88,10 @@ if(benchmark_FOUND)
                              STRATOSAT_MODELS_DIR="${STRATOSAT_MODELS_DIR}")
 endif()
 # ---- end rendering --------------------------------------------------------------------------
+
+# ---- speed benchmarks (benchmarks/step_benchmark.cc; tools/bench.sh runs them) ----------------
+if(benchmark_FOUND)
+  add_executable(step_benchmark benchmarks/step_benchmark.cc)
+  target_link_libraries(step_benchmark PRIVATE stratosat_app benchmark::benchmark)
+  target_compile_definitions(step_benchmark PRIVATE STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
+endif()

@@ -1,13 +1,9 @@
 #include "commands.h"
 
 #include <chrono>
-#include <cmath>
 #include <iostream>
 
 #include "atomic_file.h"
-#include "engine_sim.h"
-#include "input_error.h"
-#include "lagrange_model.h"
 #include "mjcf_builder.h"
 #include "params.h"
 #include "scenario.h"
@@ -62,64 +58,6 @@ int RunValidate(const ValidateOptions& o) {
     f.Commit();
   }
   std::cout << j.dump(2) << std::endl;
-  return 0;
-}
-
-namespace {
-
-void WriteHeader(std::ostream& out) {
-  out << "t_s,x_m,y_m,z_m,alpha_rad,beta_rad,psi_rad,xd_mps,yd_mps,zd_mps,alphad_radps,betad_radps,"
-         "psid_radps,delta_rad,beta_S_rad,V_S_mps,A_B1_N,A_B2_N,A_S1_N,A_S2_N,A_R1_N,A_R2_N\n";
-}
-
-void WriteRow(std::ostream& out, double t, const State& s, double delta, const AeroLoads& a) {
-  out << t;
-  for (int i = 0; i < 6; ++i) out << ',' << s.q[i];
-  for (int i = 0; i < 6; ++i) out << ',' << s.qd[i];
-  out << ',' << delta << ',' << a.beta_S << ',' << a.V_S << ',' << a.A_B[0] << ',' << a.A_B[1] << ','
-      << a.A_S[0] << ',' << a.A_S[1] << ',' << a.A_R[0] << ',' << a.A_R[1] << '\n';
-}
-
-}  // namespace
-
-int RunOpenLoop(const OpenLoopOptions& o) {
-  const Params p = LoadParams(o.params);
-  if (!(o.dt > 0) || !(o.dt <= 1.0)) throw InputError("command line", "--dt", "out of range", "0 < dt <= 1 s");
-  if (!(o.duration >= 0) || !std::isfinite(o.duration)) {
-    throw InputError("command line", "--duration", "out of range", "a finite duration >= 0 s");
-  }
-  if (!(std::fabs(o.delta) <= p.delta_max)) {
-    throw InputError("command line", "--delta", "out of range",
-                     "|delta| <= rudder.delta_max = " + std::to_string(p.delta_max) + " rad");
-  }
-  if (o.engine != "mujoco" && o.engine != "analytic") {
-    throw InputError("command line", "--engine", "unknown engine \"" + o.engine + "\"", "mujoco, analytic");
-  }
-  EnsureDirectory(o.out);
-  AtomicFile csv(o.out + "/timeseries.csv");
-  WriteHeader(csv.stream());
-  // the paper's initial state (Sec. 4), tilted by 0.01 rad so the open-loop run shows its dynamics
-  const State start = TiltedStart();
-  const long n = std::lround(o.duration / o.dt);
-  if (o.engine == "mujoco") {
-    EngineSim sim(p, o.dt);
-    sim.SetState(start);
-    sim.SetDelta(o.delta);
-    WriteRow(csv.stream(), sim.time(), sim.GetState(), sim.Delta(), sim.Aero());
-    for (long k = 0; k < n; ++k) {
-      sim.Step();
-      WriteRow(csv.stream(), sim.time(), sim.GetState(), sim.Delta(), sim.Aero());
-    }
-  } else {
-    LagrangeModel model(p);
-    State s = start;
-    for (long k = 0; k <= n; ++k) {
-      if (k > 0) s = Rk4Step(model, s, o.delta, o.dt);
-      WriteRow(csv.stream(), k * o.dt, s, o.delta, model.Aero(s.q, s.qd, o.delta));
-    }
-  }
-  csv.Commit();
-  std::cerr << "wrote " << o.out << "/timeseries.csv (" << n + 1 << " rows)\n";
   return 0;
 }
 

@@ -15,16 +15,6 @@ struct ValidateOptions {
 nlohmann::json ValidationFigures(const std::string& params_path);
 int RunValidate(const ValidateOptions& o);
 
-struct OpenLoopOptions {
-  std::string params;
-  double delta = 0.0;       // [rad]
-  double duration = 2000.0;  // [s]
-  double dt = 0.1;          // [s]
-  std::string engine = "mujoco";
-  std::string out = "out/open_loop";
-};
-int RunOpenLoop(const OpenLoopOptions& o);
-
 struct RunOptions {
   std::string scenario;
   std::string engine;  // empty: the scenario's

@@ -55,7 +55,11 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
     const JointSpec& s = joints[j];
     const int id = mj_name2id(m, mjOBJ_JOINT, s.name);
     const std::string key = std::string("joint ") + s.name;
-    if (id < 0) throw InputError(source, key, "missing");
+    if (id < 0) {
+      throw InputError(source, key, "missing",
+                       std::string(s.type == mjJNT_SLIDE ? "a slide" : "a hinge") + " joint named " +
+                           s.name + " on body " + bodies[s.body]);
+    }
     if (id != j) throw InputError(source, key, "out of order (joint #" + std::to_string(id) + ")",
                                   "joint #" + std::to_string(j));
     if (m->jnt_type[id] != s.type) {

@@ -22,28 +22,20 @@ void ApplyForceP(const mjModel* m, mjData* d, const Vec3& f_P, const mjtNum* p_W
   mj_applyFT(m, d, f_W, torque, point, body, qfrc);
 }
 
-// world position of a sail-frame offset [x, 0, z] (paper-style axes: x_S forward, z_S down)
-void SailPointWorld(const mjData* d, int sail, double x, double z, mjtNum* out_W) {
-  mjtNum local[3];
-  const double off_S[3] = {x, 0.0, z};
-  PaperToWorld(off_S, local);  // the sail body's axes are MuJoCo-style (y left, z up)
-  mju_rotVecMat(out_W, local, d->xmat + 9 * sail);
-  mju_addTo3(out_W, d->xpos + 3 * sail);
-}
-
 void PassiveCallback(const mjModel* m, mjData* d) {
   EngineContext* ctx = FindContext(m, d);
   if (!ctx) return;
-  ApplyGravityBuoyancy(m, d, *ctx, d->qfrc_passive);
-  ApplyBodyAero(m, d, *ctx, d->qfrc_passive);
+  ApplyBalloonTetherLoads(m, d, *ctx, kAllLoads, d->qfrc_passive);
 }
 
 void ControlCallback(const mjModel* m, mjData* d) {
   EngineContext* ctx = FindContext(m, d);
   if (!ctx) return;
-  if (ctx->control_due && ctx->policy) d->ctrl[ctx->idx.actuator_rudder] = ctx->policy->Update(d->time, ReadState(d, *ctx));
+  if (ctx->control_due && ctx->policy) {
+    d->ctrl[ctx->idx.actuator_rudder] = ctx->policy->Update(d->time, ReadState(d, *ctx));
+  }
   ctx->control_due = false;
-  ApplyRudderLoad(m, d, *ctx, RudderDeflection(m, d, *ctx), d->qfrc_passive);
+  ApplySailLoads(m, d, *ctx, kAllLoads, RudderDeflection(m, d, *ctx), d->qfrc_passive);
 }
 
 std::mutex g_callback_mutex;  // guards g_callback_users and the installation itself
@@ -65,9 +57,6 @@ EngineKinematics ReadKinematics(const mjModel* m, const mjData* d, const EngineC
   double x_axis_W[3] = {R[0], R[3], R[6]}, x_axis_P[3];
   WorldToPaper(x_axis_W, x_axis_P);
   k.psi = std::atan2(x_axis_P[1], x_axis_P[0]);
-  mju_copy3(k.p_balloon_W, d->xpos + 3 * b);
-  SailPointWorld(d, s, ctx.params.x_OA, ctx.params.z_OA, k.p_sail_aero_W);
-  SailPointWorld(d, s, ctx.params.x_OR, ctx.params.z_OR, k.p_rudder_W);
   return k;
 }
 
@@ -76,31 +65,70 @@ double RudderDeflection(const mjModel* m, const mjData* d, const EngineContext& 
   return mju_clip(d->ctrl[a], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
 }
 
-void ApplyGravityBuoyancy(const mjModel* m, mjData* d, const EngineContext& ctx, mjtNum* qfrc) {
+void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& ctx,
+                             unsigned which, mjtNum* qfrc) {
   const Params& p = ctx.params;
   const EngineIndex& idx = ctx.idx;
-  // paper frame, z down: weights +m g, buoyancy -B, each at its body's centre of mass (the balloon's
-  // is r_B; the tether's its midpoint; the sail's O_S + z_OC)
-  ApplyForceP(m, d, {0, 0, p.m_B * p.g_B - p.B}, d->xipos + 3 * idx.body_balloon,
-              idx.body_balloon, qfrc);
-  ApplyForceP(m, d, {0, 0, p.m_T * p.g_T}, d->xipos + 3 * idx.body_tether, idx.body_tether, qfrc);
-  ApplyForceP(m, d, {0, 0, p.m_S * p.g_S}, d->xipos + 3 * idx.body_sail_gimbal,
-              idx.body_sail_gimbal, qfrc);
+  // balloon, all at r_B: weight m_B g_B (paper +z is down), buoyancy -B, drag A_B
+  Vec3 f_B{0, 0, 0};
+  if (which & kGravityBuoyancy) f_B[2] += p.m_B * p.g_B - p.B;
+  if (which & kBodyAero) {
+    // the slide joints' velocities are the paper's x', y', z' (mjcf_builder.h)
+    const Vec3 v_B = {d->qvel[idx.dof[0]], d->qvel[idx.dof[1]], d->qvel[idx.dof[2]]};
+    const AeroLoads a = ComputeAero(p, v_B, v_B, 0.0, 0.0);
+    for (int i = 0; i < 3; ++i) f_B[i] += a.A_B[i];
+  }
+  ApplyForceP(m, d, f_B, d->xipos + 3 * idx.body_balloon, idx.body_balloon, qfrc);
+  // tether: its weight at its midpoint (its centre of mass)
+  if (which & kGravityBuoyancy) {
+    ApplyForceP(m, d, {0, 0, p.m_T * p.g_T}, d->xipos + 3 * idx.body_tether, idx.body_tether, qfrc);
+  }
+}
+
+void ApplySailLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,
+                    double delta, mjtNum* qfrc) {
+  const Params& p = ctx.params;
+  const int sail = ctx.idx.body_sail;
+  // one wrench at O_S on the yaw body: force sum, and the moment of each force about O_S from its
+  // offset in the sail frame, rotated by the sail's orientation (never a difference of positions
+  // 35 km from the origin). The weight acts at O_S + (0, 0, z_OC): on the yaw axis, so it gives the
+  // same generalized force on the yaw body as on the gimbal that carries the mass.
+  mjtNum f_W[3] = {0, 0, 0}, torque_W[3] = {0, 0, 0};
+  auto add = [&](const Vec3& f_P, double x, double z) {
+    mjtNum f[3], r[3], local[3], rf[3];
+    PaperToWorld(f_P.data(), f);
+    const double off_S[3] = {x, 0.0, z};
+    PaperToWorld(off_S, local);  // the sail body's axes are MuJoCo-style (y left, z up)
+    mju_rotVecMat(r, local, d->xmat + 9 * sail);
+    mju_cross(rf, r, f);
+    mju_addTo3(f_W, f);
+    mju_addTo3(torque_W, rf);
+  };
+  if (which & kGravityBuoyancy) add({0, 0, p.m_S * p.g_S}, 0.0, p.z_OC);
+  if (which & (kBodyAero | kRudder)) {
+    const EngineKinematics k = ReadKinematics(m, d, ctx);
+    const AeroLoads a = ComputeAero(p, k.v_B_P, k.v_S_P, k.psi, delta);
+    if (which & kBodyAero) add(a.A_S, p.x_OA, p.z_OA);
+    if (which & kRudder) add(a.A_R, p.x_OR, p.z_OR);
+  }
+  mjtNum point[3];
+  mju_copy3(point, d->xpos + 3 * sail);
+  mj_applyFT(m, d, f_W, torque_W, point, sail, qfrc);
+}
+
+void ApplyGravityBuoyancy(const mjModel* m, mjData* d, const EngineContext& ctx, mjtNum* qfrc) {
+  ApplyBalloonTetherLoads(m, d, ctx, kGravityBuoyancy, qfrc);
+  ApplySailLoads(m, d, ctx, kGravityBuoyancy, 0.0, qfrc);
 }
 
 void ApplyBodyAero(const mjModel* m, mjData* d, const EngineContext& ctx, mjtNum* qfrc) {
-  const EngineKinematics k = ReadKinematics(m, d, ctx);
-  // delta does not enter A_B or A_S
-  const AeroLoads a = ComputeAero(ctx.params, k.v_B_P, k.v_S_P, k.psi, 0.0);
-  ApplyForceP(m, d, a.A_B, k.p_balloon_W, ctx.idx.body_balloon, qfrc);
-  ApplyForceP(m, d, a.A_S, k.p_sail_aero_W, ctx.idx.body_sail, qfrc);
+  ApplyBalloonTetherLoads(m, d, ctx, kBodyAero, qfrc);
+  ApplySailLoads(m, d, ctx, kBodyAero, 0.0, qfrc);
 }
 
 void ApplyRudderLoad(const mjModel* m, mjData* d, const EngineContext& ctx, double delta,
                      mjtNum* qfrc) {
-  const EngineKinematics k = ReadKinematics(m, d, ctx);
-  const AeroLoads a = ComputeAero(ctx.params, k.v_B_P, k.v_S_P, k.psi, delta);
-  ApplyForceP(m, d, a.A_R, k.p_rudder_W, ctx.idx.body_sail, qfrc);
+  ApplySailLoads(m, d, ctx, kRudder, delta, qfrc);
 }
 
 State ReadState(const mjData* d, const EngineContext& ctx) {

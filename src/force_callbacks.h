@@ -5,13 +5,15 @@
 // each mjData carries a pointer to its own EngineContext in d->userdata[0] (the MJCF reserves the
 // slot): several simulations run side by side, in threads, without any registry.
 //
-//   mjcb_passive -> ApplyBodyLoads: per-body gravity g_B, g_T, g_S (world gravity is off), buoyancy,
-//                   balloon drag and sail side force, all into qfrc_passive.
+//   mjcb_passive -> ApplyBalloonTetherLoads: the balloon's weight m_B g_B, buoyancy and drag, and the
+//                   tether's weight m_T g_T (world gravity is off), into qfrc_passive.
 //   mjcb_control -> on the first stage of a control period, the context's RudderPolicy sets ctrl
-//                   (held over the stages); then ApplyRudderLoad adds the rudder force of that ctrl.
+//                   (held over the stages); then ApplySailLoads adds the sail body's loads: its
+//                   weight m_S g_S, the sail side force and the rudder force of that ctrl.
 // The rudder force depends on the control, and in 2.2.2 the passive callback runs before the control
-// callback of the same stage, so the rudder force is applied after the control is known, in the
-// control callback: every stage then sees the same, current delta.
+// callback of the same stage, so the sail's loads are applied once the control is known, in the
+// control callback: every stage then sees the same, current delta. Each body's loads go in as one
+// wrench (one mj_applyFT per body and stage).
 #ifndef STRATOSAT_FORCE_CALLBACKS_H_
 #define STRATOSAT_FORCE_CALLBACKS_H_
 
@@ -36,20 +38,31 @@ struct EngineContext {
   long steps = 0;                  // steps taken, counts control periods
 };
 
-// where the loads act and how the air meets the sail, read from MuJoCo's kinematics (needs
+// how the air meets the balloon and the sail, read from MuJoCo's kinematics (needs
 // mj_kinematics, mj_comPos and mj_comVel of the current state)
 struct EngineKinematics {
   Vec3 v_B_P{};  // balloon velocity, paper frame [m/s]
   Vec3 v_S_P{};  // velocity of the sail point O_S, paper frame [m/s]
   double psi = 0;  // sail yaw from the sail body's orientation [rad]
-  mjtNum p_balloon_W[3] = {};  // r_B, world
-  mjtNum p_sail_aero_W[3] = {};  // sail aerodynamic centre, world
-  mjtNum p_rudder_W[3] = {};     // rudder centre, world
 };
 EngineKinematics ReadKinematics(const mjModel* m, const mjData* d, const EngineContext& ctx);
 
 // the rudder deflection the engine applies: ctrl clamped to the actuator's ctrlrange [rad]
 double RudderDeflection(const mjModel* m, const mjData* d, const EngineContext& ctx);
+
+// which loads to add
+enum LoadSet : unsigned {
+  kGravityBuoyancy = 1u,  // weights and buoyancy
+  kBodyAero = 2u,         // balloon drag and sail side force
+  kRudder = 4u,           // rudder force
+  kAllLoads = 7u,
+};
+// balloon (weight, buoyancy, drag) and tether (weight) loads, added to qfrc (length nv)
+void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,
+                             mjtNum* qfrc);
+// sail body loads (weight, sail side force, rudder force at deflection delta), added to qfrc
+void ApplySailLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,
+                    double delta, mjtNum* qfrc);
 
 // generalized force of gravity and buoyancy, added to qfrc (length nv)
 void ApplyGravityBuoyancy(const mjModel* m, mjData* d, const EngineContext& ctx, mjtNum* qfrc);

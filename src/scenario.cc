@@ -10,16 +10,14 @@ namespace stratosat {
 
 namespace {
 
-std::string Resolve(const std::string& scenario_path, const std::string& rel) {
+std::string Resolve(const std::string& base_dir, const std::string& rel) {
   const std::filesystem::path p(rel);
   if (p.is_absolute()) return rel;
-  return (std::filesystem::path(scenario_path).parent_path() / p).lexically_normal().string();
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
-}  // namespace
-
-Scenario LoadScenario(const std::string& path) {
-  const TomlInput in = TomlInput::FromFile(path);
+Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
+  const std::string& path = in.name();
   in.RejectUnknown({
       {"scenario", {"name", "params", "mjcf", "description"}},
       {"initial", {"x", "y", "z", "alpha", "beta", "psi", "xd", "yd", "zd", "alphad", "betad", "psid"}},
@@ -33,8 +31,18 @@ Scenario LoadScenario(const std::string& path) {
   Scenario s;
   s.path = path;
   s.name = in.String("scenario", "name");
-  s.params_path = Resolve(path, in.String("scenario", "params"));
-  if (in.Has("scenario", "mjcf")) s.mjcf_path = Resolve(path, in.String("scenario", "mjcf"));
+  s.params_path = Resolve(base_dir, in.String("scenario", "params"));
+  if (in.Has("scenario", "mjcf")) {
+    // checked here so the message names the scenario key; MuJoCo reports what is wrong inside it
+    s.mjcf_path = Resolve(base_dir, in.String("scenario", "mjcf"));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(s.mjcf_path, ec)) {
+      throw InputError(path, "scenario.mjcf" + TomlInput::Line(*in.Node("scenario", "mjcf")),
+                       "no MJCF file at " + s.mjcf_path,
+                       "an MJCF file, relative to the scenario file; leave the key out to generate "
+                       "the MJCF from the parameters");
+    }
+  }
   s.params = LoadParams(s.params_path);
 
   // initial state: the operating range of the paper's model (tether angles, yaw) and the atmosphere
@@ -98,6 +106,17 @@ Scenario LoadScenario(const std::string& path) {
   }
   s.sample_interval = in.Number("output", "sample_interval", 0, true, 1e6, "s");
   return s;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& toml_text, const std::string& name,
+                       const std::string& base_dir) {
+  return FromInput(TomlInput(toml_text, name), base_dir);
+}
+
+Scenario LoadScenario(const std::string& path) {
+  return FromInput(TomlInput::FromFile(path), std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace stratosat

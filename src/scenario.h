@@ -34,6 +34,12 @@ struct Scenario {
 // Reads and validates a scenario file (and the parameter file it names). Throws InputError.
 Scenario LoadScenario(const std::string& path);
 
+// Same, from TOML text: `name` is the FILE of the messages (and Scenario::path), relative paths in the
+// text (scenario.params, scenario.mjcf) are resolved against base_dir. The parameter file it names is
+// still read from disk. LoadScenario(path) is ParseScenario(text of path, path, folder of path).
+Scenario ParseScenario(const std::string& toml_text, const std::string& name,
+                       const std::string& base_dir);
+
 // Largest accepted time step [s]: RK4's stability limit for the sail's fastest mode (the yaw loop,
 // |s| ~ 2-3 1/s) is |s| dt < 2.8, and the controller's zero-order hold must stay well below the yaw
 // loop's time constant of 0.5 s.

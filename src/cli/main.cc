@@ -43,6 +43,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // no subcommand recognised: name the word given and list the accepted subcommands
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (e.get_exit_code() != 0 && app.get_subcommands().empty() && first.rfind('-', 0) != 0) {
+      std::string names;
+      for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+      }
+      const std::string problem = first.empty() ? "missing" : "unknown \"" + first + "\"";
+      std::cerr << "error: " << InputError::Format("command line", "subcommand", problem, names)
+                << "\n";
+      return 2;
+    }
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   CLI::App app{"stratosat_render_demo: an open-loop run rendered to MP4"};
   std::string params = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
   RenderOptions o;
+  o.style.rudder_gain = 10.0;  // the open-loop 0.57 deg needs more exaggeration than the default
   std::string size = "1280x720", still, still_size = "640x360";
   double duration = 10000.0, delta = 0.01, dt = 0.1, still_time = 5000.0;
   app.add_option("--params", params, "parameter file (TOML)");

@@ -33,9 +33,9 @@ constexpr float kInvisible[4] = {0, 0, 0, 0};
 constexpr double kBalloonMarker = 0.011;  // overview balloon marker radius
 constexpr double kSailMarker = 0.008;     // overview sail marker radius
 constexpr double kHeadingArrow = 0.12;    // overview sail heading arrow length
-constexpr double kWindPerMps = 0.01;      // overview wind arrow length per m/s of wind [1/(m/s)]
+constexpr double kWindPerMps = 0.006;     // overview wind arrow length per m/s of wind [1/(m/s)]
 constexpr double kWindRadius = 0.0025;    // overview wind arrow shaft radius
-constexpr double kMapMarker = 0.012;      // map markers radius
+constexpr double kMapMarker = 0.018;      // map markers radius
 
 // clip planes of the views [m]: overview sees 200 km of ground, the close-ups 2 km
 constexpr double kOverviewNear = 10, kOverviewFar = 200e3;
@@ -146,7 +146,7 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
   }
   scn_.flags[mjRND_SHADOW] = 0;
   scn_.flags[mjRND_REFLECTION] = 0;
-  scn_.flags[mjRND_SKYBOX] = getenv("STRAT_NOSKY") ? 0 : 1;  // EXPERIMENT
+  scn_.flags[mjRND_SKYBOX] = 1;
 
   // layout (OpenGL rectangles: origin at the bottom left); insets 30 % of the frame
   const int iw = static_cast<int>(0.30 * width) & ~1, ih = static_cast<int>(0.30 * height) & ~1;
@@ -199,7 +199,6 @@ void FrameRenderer::Render(const mjData* d, const Overlay& o, std::vector<unsign
   RenderView(kOverview, o);
   const int border = std::max(1, static_cast<int>(std::lround(2 * scale_)));
   for (View v : {kBalloon, kSail, kMap}) {
-    if (getenv("STRAT_VIEWS") && !(atoi(getenv("STRAT_VIEWS")) & (1 << v))) continue;  // EXPERIMENT
     const mjrRect r = rects_[v];
     mjr_rectangle({r.left - border, r.bottom - border, r.width + 2 * border, r.height + 2 * border},
                   0.85f, 0.85f, 0.85f, 1.0f);
@@ -313,12 +312,15 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
   }
   SetClip(znear, zfar);
   // the skybox is a full-screen textured pass, about a third of a frame's cost: the overview only
-  scn_.flags[mjRND_SKYBOX] = v == kOverview && !getenv("STRAT_NOSKY");
+  scn_.flags[mjRND_SKYBOX] = v == kOverview;
   scn_.flags[mjRND_FOG] = v == kOverview && geom_ground_ >= 0;
   glcam_[v] = mjv_averageCamera(scn_.camera, scn_.camera + 1);
   mjr_render(rects_[v], &scn_, &con_);
   rendered_[v] = true;
-  if (title[0]) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rects_[v], title, nullptr, &con_);
+  if (title[0]) {
+    mjr_overlay(mjFONT_NORMAL, v == kSail ? mjGRID_BOTTOMLEFT : mjGRID_TOPLEFT, rects_[v], title,
+                nullptr, &con_);
+  }
 }
 
 void FrameRenderer::AddOverviewDecor(const Overlay&) {
@@ -340,21 +342,21 @@ void FrameRenderer::AddOverviewDecor(const Overlay&) {
   const double L = kHeadingArrow * D;
   const double tip[3] = {ps[0] + L * R[0], ps[1] + L * R[3], ps[2] + L * R[6]};
   AddLine(ps, tip, 3.0f * scale_, kSailRgba);
-  // winds (toward east), left of the system as seen by the camera
+  // winds (toward east), right of the system as seen by the camera
   const double az = cam_[kOverview].azimuth / kRadToDeg;
-  const double left[2] = {-std::sin(az), std::cos(az)};  // camera's left, horizontal
+  const double right[2] = {std::sin(az), -std::cos(az)};  // camera's right, horizontal
   const double winds[2] = {style_.wind_balloon, style_.wind_sail};
   const mjtNum* at[2] = {pb, ps};
   for (int k = 0; k < 2; ++k) {
     if (!std::isfinite(winds[k]) || winds[k] <= 0) continue;
     const double len = kWindPerMps * D * winds[k];
-    const double off = 0.12 * D + len;
-    const double a[3] = {at[k][0] + off * left[0], at[k][1] + off * left[1], at[k][2]};
+    const double off = 0.06 * D;
+    const double a[3] = {at[k][0] + off * right[0], at[k][1] + off * right[1], at[k][2]};
     const double b[3] = {a[0] + len, a[1], a[2]};
     AddArrow(a, b, kWindRadius * D, kWindRgba);
     char label[64];
     std::snprintf(label, sizeof label, "wind %.0f m/s", winds[k]);
-    const double lp[3] = {a[0], a[1], a[2] + 0.02 * D};
+    const double lp[3] = {a[0], a[1], a[2] + 0.025 * D};
     AddLabel(lp, label);
   }
   AddTrack(5.0, 2.0f * scale_, true);
@@ -449,15 +451,19 @@ void FrameRenderer::AddTrack(double z, float width_px, bool overview) {
   if (!std::isnan(last.y_d)) {
     const double ahead = overview ? 60e3 : 20e3;
     const double a[3] = {WorldX(last.x), last.y_d, z}, b[3] = {WorldX(last.x) + ahead, last.y_d, z};
-    AddLine(a, b, width_px, kOrbitRgba, overview ? nullptr : " desired orbit y_d");
+    AddLine(a, b, width_px, kOrbitRgba);
+    if (!overview) {
+      // label on the right part of the map, above the line
+      const double half_w = style_.map_half_height * rects_[kMap].width / rects_[kMap].height;
+      const double p[3] = {WorldX(last.x) + 0.25 * half_w, last.y_d + 0.08 * style_.map_half_height, z};
+      AddLabel(p, "desired orbit y_d");
+    }
   }
 }
 
 void FrameRenderer::PlaceGround(const double lookat[3]) {
   if (geom_ground_ < 0) return;
-  if (getenv("STRAT_NOGROUND")) {  // EXPERIMENT
-    for (int i = 0; i < scn_.ngeom; ++i) if (scn_.geoms[i].objid == geom_ground_ && scn_.geoms[i].objtype == mjOBJ_GEOM) scn_.geoms[i].rgba[3] = 0;
-  }
+
   for (int i = 0; i < scn_.ngeom; ++i) {
     mjvGeom& g = scn_.geoms[i];
     if (g.objtype != mjOBJ_GEOM || g.objid != geom_ground_) continue;

@@ -47,7 +47,7 @@ struct Overlay {
 };
 
 struct FrameStyle {
-  double rudder_gain = 10.0;         // drawn rudder angle / true delta [-] (1: true angle)
+  double rudder_gain = 5.0;          // drawn rudder angle / true delta [-] (1: true angle)
   double overview_distance = 28000;  // overview camera distance from the tether midpoint [m]
   double overview_azimuth = 60;      // [deg], MuJoCo free camera (90: looking north)
   double overview_elevation = -12;   // [deg]
