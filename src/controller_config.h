@@ -17,6 +17,13 @@ struct ControllerConfig {
   enum class TetherRelation { kPaper, kRod };
   TetherRelation tether_relation = TetherRelation::kPaper;
 
+  // the design model's lateral force on the tether end (eq. (8)): "paper" takes the sail's force
+  // alone (b1 delta = 0: the rudder's force neglected); "rudder_reaction" adds the rudder's force
+  // that holds the sail in yaw equilibrium, x_OA A_S + x_OR A_R = 0, i.e. A_R = -(x_OA / x_OR) A_S,
+  // so the tether end feels (1 - x_OA / x_OR) A_S (0.8 A_S with Table 1): our improved variant
+  enum class SailForceModel { kPaper, kRudderReaction };
+  SailForceModel sail_force_model = SailForceModel::kPaper;
+
   // feed-forward derivatives beta_d', beta_d'', psi_d', psi_d'': computed along the design model
   // (kDesignModel) or all set to zero (kNone: stable, tracks worse; PAPER_ERRATA.md, the trap)
   enum class Feedforward { kDesignModel, kNone };

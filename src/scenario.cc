@@ -24,7 +24,7 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
       {"trajectory", {"kind", "P_A", "P_B", "t_s"}},
       {"simulation", {"duration", "dt", "integrator", "engine"}},
       {"controller",
-       {"kind", "delta", "tether_relation", "feedforward", "k_d1", "k_p1", "k_d2", "k_p2", "k_d3",
+       {"kind", "delta", "tether_relation", "feedforward", "sail_force_model", "k_d1", "k_p1", "k_d2", "k_p2", "k_d3",
         "k_p3"}},
       {"output", {"sample_interval"}},
   });
@@ -96,6 +96,13 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
     c.feedforward = in.Choice("controller", "feedforward", {"design_model", "none"}) == "none"
                         ? ControllerConfig::Feedforward::kNone
                         : ControllerConfig::Feedforward::kDesignModel;
+    // optional (default "paper"): the improved design model with the rudder's reaction
+    if (in.Has("controller", "sail_force_model")) {
+      c.sail_force_model =
+          in.Choice("controller", "sail_force_model", {"paper", "rudder_reaction"}) == "paper"
+              ? ControllerConfig::SailForceModel::kPaper
+              : ControllerConfig::SailForceModel::kRudderReaction;
+    }
     // gains must be positive for the closed loops (5), (11), (18) to be stable
     c.k_d1 = in.Number("controller", "k_d1", 0, true, 100, "1/s");
     c.k_p1 = in.Number("controller", "k_p1", 0, true, 100, "1/s^2");

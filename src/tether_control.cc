@@ -18,9 +18,13 @@ SailForceDemand TetherControl(const LagrangeModel& model, const ControllerConfig
   Vec5 N1 = n.head<5>();
   N1[kX] -= aero.A_B[0];
   N1[kY] -= aero.A_B[1];
+  // b1_bar per unit sail force; with the rudder's reaction the tether end feels (1 - x_OA/x_OR) A_S
+  const double share = c.sail_force_model == ControllerConfig::SailForceModel::kRudderReaction
+                           ? 1.0 - p.x_OA / p.x_OR
+                           : 1.0;
   Vec5 b1 = Vec5::Zero();
-  b1[kY] = 1.0;
-  b1[kBeta] = p.l * std::cos(q[kBeta]);
+  b1[kY] = share;
+  b1[kBeta] = share * p.l * std::cos(q[kBeta]);
 
   // eq. (10) with one factorization: c^T H1^-1 x = (H1^-1 x)[beta]
   const Eigen::LDLT<Eigen::Matrix<double, 5, 5>> ldlt(H1);

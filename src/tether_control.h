@@ -8,6 +8,8 @@
 //   A_S^d = (c^T H1^-1 N1_bar + Delta_2) / (c^T H1^-1 b1_bar),                             (eq. (10))
 //   Delta_2 = beta_d'' + k_d2 (beta_d' - beta') + k_p2 (beta_d - beta),
 // the design model's tether angle obeys eq. (11): beta_e'' + k_d2 beta_e' + k_p2 beta_e = 0.
+// Variant (ControllerConfig::SailForceModel::kRudderReaction, ours): b1_bar scaled by the share
+// 1 - x_OA / x_OR of the sail force that reaches the tether once the rudder holds the sail in yaw.
 #ifndef STRATOSAT_TETHER_CONTROL_H_
 #define STRATOSAT_TETHER_CONTROL_H_
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "input_error.h"
 
@@ -55,7 +56,14 @@ TomlInput::TomlInput(const std::string& text, const std::string& name) : name_(n
 }
 
 TomlInput TomlInput::FromFile(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, "", "is a folder, not a file");
+  // status with an error code: an over-long or otherwise odd path is an input error, not a crash;
+  // devices and pipes are refused (reading /dev/zero would never end)
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) throw InputError(path, "", "is a folder, not a file");
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError(path, "", "is not a regular file", "a TOML text file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file (missing or unreadable)");
   std::stringstream buf;

@@ -152,9 +152,9 @@ TEST(ScenarioRunTest, DefaultStepIsConverged) {
 
 TEST(ScenarioRunTest, NoFeedforwardIsStable) {
   // PAPER_ERRATA.md: with all feed-forward derivatives zero the loop is stable. It also says this
-  // tracks worse; here it does not (README, "Paper comparison"): the design model neglects the
-  // rudder's reaction (about -0.2 of the sail force), so the design flow's beta'' and hence its
-  // psi_d', psi_d'' run ahead of the real ones. Both variants must stay within the derived band.
+  // tracks worse; with eq. (6) as printed it does not (README, "Paper comparison"): eq. (6)'s beta_d
+  // is biased (next test), the outer loop never runs ideally, and the feed-forward derivatives taken
+  // along the ideal loops anticipate a return that does not come. Both stay within the band.
   Scenario sc = LoadScenario(PaperScenarioPath());
   const auto dir = TempDir("noff");
   const double with_ff = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
@@ -166,6 +166,31 @@ TEST(ScenarioRunTest, NoFeedforwardIsStable) {
   EXPECT_TRUE(j["completed"].get<bool>());
   EXPECT_GT(without, 0.3);
   EXPECT_LT(without, 3.0);
+}
+
+TEST(ScenarioRunTest, RodRelationRemovesMostOfThePaperTrackingError) {
+  // eq. (6) takes the tether's vertical force as m_T g_T + m_S g_S (a massless string); the rigid
+  // rod's statics give m_T g_T / 2 + m_S g_S, 11% less, so with eq. (6) beta_d is 11% short of what
+  // the lateral force needs and the outer loop must make up for it with a tracking error. The rod
+  // relation removes that bias: expect at least a 5x smaller error; with it the feed-forward helps.
+  Scenario sc = LoadScenario(PaperScenarioPath());
+  const auto dir = TempDir("rod");
+  const double paper = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
+  sc.controller.tether_relation = ControllerConfig::TetherRelation::kRod;
+  const double rod = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
+  sc.controller.feedforward = ControllerConfig::Feedforward::kNone;
+  const double rod_no_ff = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
+  const Scenario improved =
+      LoadScenario(std::string(STRATOSAT_SOURCE_DIR) + "/scenarios/improved_orbit_change.toml");
+  const nlohmann::json imp = RunTo(improved, "analytic", dir).summary;
+  std::filesystem::remove_all(dir);
+  std::cout << "max |e|: paper relation " << paper << " m, rod " << rod << " m, rod without "
+            << "feed-forward " << rod_no_ff << " m, improved scenario "
+            << imp["max_abs_tracking_error_m"] << " m\n";
+  EXPECT_LT(rod, paper / 5);
+  EXPECT_LT(rod, rod_no_ff);
+  EXPECT_LT(imp["max_abs_tracking_error_m"].get<double>(), paper / 5);
+  EXPECT_TRUE(imp["completed"].get<bool>());
 }
 
 TEST(ScenarioRunTest, DivergenceStopsWithTimeAndKeepsRows) {
