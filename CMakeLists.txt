@@ -16,6 +16,26 @@ if(STRATOSAT_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# ---- sanitizers and fuzzing (issue 5); here, before the targets, so that every target gets them ----
+# STRATOSAT_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer, any UB report is fatal (.ci/run)
+# STRATOSAT_FUZZ: clang only, adds the libFuzzer target fuzz/params_scenario_fuzzer (fuzz/build.sh);
+# every library is then compiled with libFuzzer's coverage instrumentation and the sanitizers
+option(STRATOSAT_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(STRATOSAT_FUZZ "Build the libFuzzer target of the parameter and scenario parsers (clang)" OFF)
+if(STRATOSAT_SANITIZE OR STRATOSAT_FUZZ)
+  set(STRATOSAT_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                                -fno-sanitize-recover=undefined)
+  add_compile_options(${STRATOSAT_SANITIZER_FLAGS})
+  add_link_options(${STRATOSAT_SANITIZER_FLAGS})
+endif()
+if(STRATOSAT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STRATOSAT_FUZZ needs clang++ (-DCMAKE_CXX_COMPILER=clang++), see fuzz/build.sh")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# ---- end sanitizers and fuzzing ----------------------------------------------------------------
+
 find_package(mujoco REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -95,3 +115,9 @@ if(benchmark_FOUND)
   target_link_libraries(step_benchmark PRIVATE stratosat_app benchmark::benchmark)
   target_compile_definitions(step_benchmark PRIVATE STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
 endif()
+
+# ---- fuzzing (issue 5): fuzz/params_scenario_fuzzer, only with -DSTRATOSAT_FUZZ=ON (fuzz/build.sh) ----
+if(STRATOSAT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+# ---- end fuzzing -----------------------------------------------------------------------------

@@ -6,8 +6,8 @@
 // BM_RenderReadback:        FrameRenderer::Render (4 views, overlay) + glReadPixels + row flip
 // BM_RenderReadbackEncode:  the same + the frame piped to ffmpeg (libx264, veryfast) into a temp
 //                           file; the encoder's final flush is included (manual timing)
-// Each frame advances the open-loop simulation by 250 s / 30 = 8.3 s (83 steps of 0.1 s, not timed),
-// as the default video does. The "fps" counter is frames per wall-clock second.
+// Each frame advances the open-loop simulation by 250 s / 30 = 8.3 s (83 steps of 0.1 s, not
+// timed), as the default video does. The "fps" counter is frames per wall-clock second.
 #include <benchmark/benchmark.h>
 #include <stdlib.h>
 #include <unistd.h>
@@ -63,8 +63,8 @@ void BM_RenderReadback(benchmark::State& state) {
     r.Render(setup.sim.data(), o, rgb);
     benchmark::DoNotOptimize(rgb.data());
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderReadback)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(150);
 
@@ -73,7 +73,8 @@ void BM_RenderReadbackEncode(benchmark::State& state) {
   FrameRenderer r(setup.sim.model(), kWidth, kHeight);
   std::vector<unsigned char> rgb;
   r.Render(setup.sim.data(), setup.Next(), rgb);  // warm-up: shader compilation
-  std::string dir_pattern = (std::filesystem::temp_directory_path() / "render_bench_XXXXXX").string();
+  std::string dir_pattern =
+      (std::filesystem::temp_directory_path() / "render_bench_XXXXXX").string();
   const char* dir = mkdtemp(dir_pattern.data());
   if (!dir) {
     state.SkipWithError("could not create a temporary folder");
@@ -95,8 +96,8 @@ void BM_RenderReadbackEncode(benchmark::State& state) {
     }
     enc.Close();
   }
-  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                             benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   std::filesystem::remove_all(dir);
 }
 BENCHMARK(BM_RenderReadbackEncode)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(150);

@@ -5,24 +5,26 @@
 namespace stratosat {
 
 namespace {
-// wraps an angle to [-pi, pi)
+// wraps an angle to [-pi, pi) (no work in the common case of an angle already in range)
 double WrapAngle(double x) {
+  if (x >= -M_PI && x < M_PI) return x;
   const double two_pi = 2.0 * M_PI;
-  x = std::fmod(x + M_PI, two_pi);
-  if (x < 0) x += two_pi;
-  return x - M_PI;
+  return x - two_pi * std::floor((x + M_PI) / two_pi);
 }
 }  // namespace
 
-AeroLoads ComputeAero(const Params& p, const Vec3& v_B, const Vec3& v_S, double psi, double delta) {
-  AeroLoads out;
-
-  // balloon drag, opposing the air-relative horizontal velocity (errata, "Conventions")
+Vec3 BalloonDrag(const Params& p, const Vec3& v_B) {
+  // opposing the air-relative horizontal velocity (errata, "Conventions")
   const double u_B = v_B[0] - p.V35;
   const double w_B = v_B[1];
   const double V_B = std::hypot(u_B, w_B);
   const double k_B = -0.5 * p.rho_B * p.S_B * p.C_Bx * V_B;
-  out.A_B = {k_B * u_B, k_B * w_B, 0.0};
+  return {k_B * u_B, k_B * w_B, 0.0};
+}
+
+AeroLoads ComputeAero(const Params& p, const Vec3& v_B, const Vec3& v_S, double psi, double delta) {
+  AeroLoads out;
+  out.A_B = BalloonDrag(p, v_B);
 
   // sail airflow at O_S: (a, b), V_S, Q_S, beta_S (paper Sec. 2, eqs. (12)-(13) corrected)
   out.a = v_S[0] - p.V20;

@@ -36,6 +36,9 @@ struct AeroLoads {
 // psi: sail yaw [rad]; delta: rudder deflection [rad].
 AeroLoads ComputeAero(const Params& p, const Vec3& v_B, const Vec3& v_S, double psi, double delta);
 
+// the balloon drag A_B alone (the first part of ComputeAero) [N]
+Vec3 BalloonDrag(const Params& p, const Vec3& v_B);
+
 // R_z(psi) r for a sail-frame offset r = [x, 0, z]: the offset of a point of the sail from O_S in the
 // paper frame (psi > 0 turns x_S from east toward south).
 Vec3 SailOffset(double psi, double x, double z);

@@ -45,11 +45,11 @@ int g_callback_users = 0;
 
 EngineKinematics ReadKinematics(const mjModel* m, const mjData* d, const EngineContext& ctx) {
   EngineKinematics k;
-  const int b = ctx.idx.body_balloon, s = ctx.idx.body_sail;
+  const int s = ctx.idx.body_sail;
   // 6D velocities [angular; linear] at the body frames' origins, world orientation
+  // the balloon's slide velocities are the paper's x', y', z' (mjcf_builder.h)
+  for (int i = 0; i < 3; ++i) k.v_B_P[i] = d->qvel[ctx.idx.dof[i]];
   mjtNum vel[6];
-  mj_objectVelocity(m, d, mjOBJ_BODY, b, vel, 0);
-  WorldToPaper(vel + 3, k.v_B_P.data());
   mj_objectVelocity(m, d, mjOBJ_BODY, s, vel, 0);
   WorldToPaper(vel + 3, k.v_S_P.data());
   // yaw: heading of the sail's x axis (first column of xmat) in the paper frame
@@ -75,8 +75,8 @@ void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& c
   if (which & kBodyAero) {
     // the slide joints' velocities are the paper's x', y', z' (mjcf_builder.h)
     const Vec3 v_B = {d->qvel[idx.dof[0]], d->qvel[idx.dof[1]], d->qvel[idx.dof[2]]};
-    const AeroLoads a = ComputeAero(p, v_B, v_B, 0.0, 0.0);
-    for (int i = 0; i < 3; ++i) f_B[i] += a.A_B[i];
+    const Vec3 A_B = BalloonDrag(p, v_B);
+    for (int i = 0; i < 3; ++i) f_B[i] += A_B[i];
   }
   ApplyForceP(m, d, f_B, d->xipos + 3 * idx.body_balloon, idx.body_balloon, qfrc);
   // tether: its weight at its midpoint (its centre of mass)

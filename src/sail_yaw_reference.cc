@@ -8,10 +8,11 @@ DesignPoint EvaluateDesignPoint(const LagrangeModel& model, const ControllerConf
                                 const Trajectory& traj, double t, const Vec6& q, const Vec6& qd) {
   const Params& p = model.params();
   DesignPoint d;
-  d.ref = BalloonTracking(p, c, traj, t, q, qd);
-  d.demand = TetherControl(model, c, q, qd, d.ref);
-  // eq. (15): (a, b) and Q_S depend on q1, q1' only (the sail point's velocity), not on psi
+  // the balloon drag of level 2 and the sail airflow (a, b), Q_S of eq. (15) depend on q1, q1' only
+  // (the balloon's and the sail point's velocities), not on psi or delta
   const AeroLoads air = model.Aero(q, qd, 0.0);
+  d.ref = BalloonTracking(p, c, traj, t, q, qd);
+  d.demand = TetherControl(model, c, q, qd, air, d.ref);
   d.psi_d = std::atan2(air.b, air.a) + d.demand.A_S_d / (p.C_SC * air.Q_S * p.S_S);
   return d;
 }

@@ -5,19 +5,16 @@
 namespace stratosat {
 
 SailForceDemand TetherControl(const LagrangeModel& model, const ControllerConfig& c, const Vec6& q,
-                              const Vec6& qd, const TetherReference& ref) {
+                              const Vec6& qd, const AeroLoads& air, const TetherReference& ref) {
   const Params& p = model.params();
   const Mat6 H = model.MassMatrix(q);
   const Vec6 n = model.Bias(q, qd);
-  const Vec3 v_B = {qd[kX], qd[kY], qd[kZ]};
-  // balloon drag (delta and the sail's yaw do not enter it)
-  const AeroLoads aero = ComputeAero(p, v_B, v_B, 0.0, 0.0);
 
   // eq. (8): H1, N1_bar, b1_bar
   const Eigen::Matrix<double, 5, 5> H1 = H.topLeftCorner<5, 5>();
   Vec5 N1 = n.head<5>();
-  N1[kX] -= aero.A_B[0];
-  N1[kY] -= aero.A_B[1];
+  N1[kX] -= air.A_B[0];
+  N1[kY] -= air.A_B[1];
   // b1_bar per unit sail force; with the rudder's reaction the tether end feels (1 - x_OA/x_OR) A_S
   const double share = c.sail_force_model == ControllerConfig::SailForceModel::kRudderReaction
                            ? 1.0 - p.x_OA / p.x_OR

@@ -29,9 +29,10 @@ struct SailForceDemand {
   Vec5 q1dd = Vec5::Zero();  // the design model's q1'' under A_S^d (its "ideal inner-loop flow")
 };
 
-// model: the analytic model whose H and n are the design model's; ref: level 1's output
+// model: the analytic model whose H and n are the design model's; air: the aerodynamic loads at
+// (q, q') (only the balloon drag A_B is used); ref: level 1's output
 SailForceDemand TetherControl(const LagrangeModel& model, const ControllerConfig& c, const Vec6& q,
-                              const Vec6& qd, const TetherReference& ref);
+                              const Vec6& qd, const AeroLoads& air, const TetherReference& ref);
 
 }  // namespace stratosat
 

@@ -7,8 +7,8 @@
 //
 // The run: the paper's initial state (Sec. 4) tilted by 0.01 rad, q = [0, 1000, -35000, 0.01, 0.01,
 // 0], qd = [30, 0, 0, 0, 0, 0] (paper frame, z down: 35 km altitude), constant rudder delta. The
-// overlay's y_d is the paper's reference trajectory, eq. (21), y_d(t) = -500 tanh(1e-3 t - 5) + 500,
-// shown for orientation only: the open-loop rudder does not follow it.
+// overlay's y_d is the paper's reference trajectory, eq. (21), y_d(t) = -500 tanh(1e-3 t - 5) +
+// 500, shown for orientation only: the open-loop rudder does not follow it.
 //
 // Exit codes: 0 success, 1 internal error, 2 bad input.
 #include <CLI/CLI.hpp>
@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
     int sw = 0, sh = 0;
     if (!still.empty()) ParseSize(still_size, &sw, &sh);
     const Params p = LoadParams(params);
-    if (!(dt > 0) || !(dt <= 1.0)) throw InputError("command line", "--dt", "out of range", "0 < dt <= 1 s");
+    if (!(dt > 0) || !(dt <= 1.0))
+      throw InputError("command line", "--dt", "out of range", "0 < dt <= 1 s");
     if (!(std::fabs(delta) <= p.delta_max)) {
       throw InputError("command line", "--delta", "out of range",
                        "|delta| <= rudder.delta_max = " + std::to_string(p.delta_max) + " rad");

@@ -23,9 +23,9 @@ constexpr float kTetherRgba[4] = {0.95f, 0.95f, 0.95f, 1.0f};
 constexpr float kPlumbRgba[4] = {0.8f, 0.8f, 0.8f, 0.5f};
 constexpr float kTrackRgba[4] = {1.0f, 0.92f, 0.2f, 1.0f};
 constexpr float kOrbitRgba[4] = {0.2f, 1.0f, 0.45f, 1.0f};
-constexpr float kGridRgba[4] = {0.75f, 0.78f, 0.72f, 0.55f};
+constexpr float kGridRgba[4] = {0.75f, 0.78f, 0.72f, 0.35f};
 constexpr float kRudderRgba[4] = {0.9f, 0.08f, 0.08f, 1.0f};
-constexpr float kGhostRgba[4] = {0.8f, 0.8f, 0.85f, 0.35f};  // the MJCF rudder, fixed at delta = 0
+constexpr float kGhostRgba[4] = {0.85f, 0.85f, 0.9f, 0.55f};  // the MJCF rudder, fixed at delta = 0
 constexpr float kWindRgba[4] = {0.55f, 0.85f, 1.0f, 1.0f};
 constexpr float kInvisible[4] = {0, 0, 0, 0};
 
@@ -103,7 +103,7 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
     throw;
   }
   geom_tether_ = mj_name2id(m_, mjOBJ_GEOM, mjcf_names::kTether);  // optional
-  geom_ground_ = mj_name2id(m_, mjOBJ_GEOM, "ground");                // optional
+  geom_ground_ = mj_name2id(m_, mjOBJ_GEOM, "ground");             // optional
   if (geom_ground_ >= 0 && m_->geom_type[geom_ground_] == mjGEOM_PLANE) {
     // the texture repeats every 2 size / texrepeat along x (MuJoCo's 2D plane mapping); moving the
     // plane by whole periods keeps its pattern fixed on the ground
@@ -214,17 +214,17 @@ void FrameRenderer::Render(const mjData* d, const Overlay& o, std::vector<unsign
     std::snprintf(b, sizeof b, fmt, v);
     return std::string(b);
   };
-  std::snprintf(values, sizeof values, "%s s\n%s m\n%s m\n%s m\n%s deg\n%s deg", num(o.t, "%.0f").c_str(),
-                num(o.y, "%.1f").c_str(), num(o.y_d, "%.1f").c_str(), num(e, "%+.2f").c_str(),
-                num(o.delta * kRadToDeg, "%+.3f").c_str(), num(o.psi * kRadToDeg, "%+.2f").c_str());
+  std::snprintf(values, sizeof values, "%s s\n%s m\n%s m\n%s m\n%s deg\n%s deg",
+                num(o.t, "%.0f").c_str(), num(o.y, "%.1f").c_str(), num(o.y_d, "%.1f").c_str(),
+                num(e, "%+.2f").c_str(), num(o.delta * kRadToDeg, "%+.3f").c_str(),
+                num(o.psi * kRadToDeg, "%+.2f").c_str());
   mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, rects_[kOverview],
               "time t\nballoon y (south)\ndesired y_d\nerror y - y_d\nrudder delta\nsail yaw psi",
               values, &con_);
 
   if (!style_.title.empty()) {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT,
-                {0, 0, rects_[kBalloon].left - border - 4, height_}, style_.title.c_str(), nullptr,
-                &con_);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, {0, 0, rects_[kBalloon].left - border - 4, height_},
+                style_.title.c_str(), nullptr, &con_);
   }
 
   // read back (OpenGL rows are bottom-up)
@@ -288,7 +288,8 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
       cam.elevation = -90;
       znear = kOverviewNear;
       zfar = 3 * cam.distance;
-      std::snprintf(title, sizeof title, "ground track, top view, north up (grid %.0f m)",
+      std::snprintf(title, sizeof title,
+                    "top view, north up, grid %.0f m\nyellow: ground track, green: orbit y_d",
                     kMapGrid);
       break;
     }
@@ -373,14 +374,15 @@ void FrameRenderer::AddSailDecor(const Overlay& o) {
     }
   }
   // deflected rudder: the model's rudder box turned about the hinge's vertical axis (the sail
-  // body's z, world up while the sail is level) by rudder_gain * delta. delta > 0 turns the trailing
-  // edge toward the sail's -y_S side in MuJoCo's frame (south for psi = 0): the side force
+  // body's z, world up while the sail is level) by rudder_gain * delta. delta > 0 turns the
+  // trailing edge toward the sail's -y_S side in MuJoCo's frame (south for psi = 0): the side force
   // A_R ~ (delta + beta_S) then points north and gives the positive yaw moment of aero.h
   const double angle = std::clamp(style_.rudder_gain * o.delta, -1.2, 1.2);
   const mjtNum* R = d_->xmat + 9 * body_sail_;  // sail body frame in world
   const mjtNum* h = d_->site_xpos + 3 * site_hinge_;
   double off_l[3];  // rudder centre from the hinge, sail body frame
-  for (int i = 0; i < 3; ++i) off_l[i] = m_->geom_pos[3 * geom_rudder_ + i] - m_->site_pos[3 * site_hinge_ + i];
+  for (int i = 0; i < 3; ++i)
+    off_l[i] = m_->geom_pos[3 * geom_rudder_ + i] - m_->site_pos[3 * site_hinge_ + i];
   const double c = std::cos(angle), s = std::sin(angle);
   const double Rz[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
   double Rl[9], off_w[3], pos[3], mat[9];
@@ -404,11 +406,13 @@ void FrameRenderer::AddMapDecor(const Overlay&) {
   const double half_w = half_h * rects_[kMap].width / rects_[kMap].height;
   // grid lines, fixed on the ground (true world coordinates, multiples of kMapGrid)
   const double x0 = cam.lookat[0] + shift_x_, y0 = cam.lookat[1];
-  for (double gx = kMapGrid * std::floor((x0 - half_w) / kMapGrid); gx <= x0 + half_w; gx += kMapGrid) {
+  for (double gx = kMapGrid * std::floor((x0 - half_w) / kMapGrid); gx <= x0 + half_w;
+       gx += kMapGrid) {
     const double a[3] = {WorldX(gx), y0 - half_h, 1.0}, b[3] = {WorldX(gx), y0 + half_h, 1.0};
     AddLine(a, b, 1.0f * scale_, kGridRgba);
   }
-  for (double gy = kMapGrid * std::floor((y0 - half_h) / kMapGrid); gy <= y0 + half_h; gy += kMapGrid) {
+  for (double gy = kMapGrid * std::floor((y0 - half_h) / kMapGrid); gy <= y0 + half_h;
+       gy += kMapGrid) {
     const double a[3] = {WorldX(x0 - half_w), gy, 1.0}, b[3] = {WorldX(x0 + half_w), gy, 1.0};
     AddLine(a, b, 1.0f * scale_, kGridRgba);
   }
@@ -452,12 +456,6 @@ void FrameRenderer::AddTrack(double z, float width_px, bool overview) {
     const double ahead = overview ? 60e3 : 20e3;
     const double a[3] = {WorldX(last.x), last.y_d, z}, b[3] = {WorldX(last.x) + ahead, last.y_d, z};
     AddLine(a, b, width_px, kOrbitRgba);
-    if (!overview) {
-      // label on the right part of the map, above the line
-      const double half_w = style_.map_half_height * rects_[kMap].width / rects_[kMap].height;
-      const double p[3] = {WorldX(last.x) + 0.25 * half_w, last.y_d + 0.08 * style_.map_half_height, z};
-      AddLabel(p, "desired orbit y_d");
-    }
   }
 }
 
@@ -469,9 +467,8 @@ void FrameRenderer::PlaceGround(const double lookat[3]) {
     if (g.objtype != mjOBJ_GEOM || g.objid != geom_ground_) continue;
     for (int k = 0; k < 2; ++k) {
       // lookat is in the shifted frame, whose origin is a whole number of periods from the true one
-      g.pos[k] = static_cast<float>(ground_period_ > 0
-                                        ? ground_period_ * std::round(lookat[k] / ground_period_)
-                                        : lookat[k]);
+      g.pos[k] = static_cast<float>(
+          ground_period_ > 0 ? ground_period_ * std::round(lookat[k] / ground_period_) : lookat[k]);
     }
   }
 }

@@ -1,27 +1,37 @@
 // One video frame of the stratospheric satellite, rendered headless with MuJoCo's OpenGL renderer.
 //
 // The system spans four orders of magnitude (a 45 m balloon, a 15 km tether, a 6 m^2 sail with a
-// 2 m^2 rudder), so a frame is a composite (pixel rectangles for 1280x720; scaled with the size):
-//   overview  the whole frame: a free camera ~28 km from the tether midpoint, from the south-west;
-//             the balloon and the sail get enlarged, labelled markers (extra scene geoms), the tether
-//             is a line between them, a plumb line drops from the balloon to its ground track
+// 2 m^2 rudder), so a frame is a composite:
+//   overview  the whole frame: a free camera ~28 km from the tether midpoint, from the south-west,
+//             sky and hazy ground; enlarged, labelled markers for the balloon and the sail (extra
+//             scene geoms), the tether as a line between them, the sail's heading, a dashed plumb
+//             line from the balloon to its ground track, wind arrows at 35 and 20 km
 //   balloon   top-right inset, true scale: the balloon and the top of the tether
-//   sail      bottom-right inset, true scale: wing, boom and rudder seen from above; the MJCF's rudder
-//             geom is fixed to the sail body, so it is shown as a translucent ghost at delta = 0 and
-//             the deflected rudder is drawn as an extra box turned about the hinge (site
-//             "rudder_hinge") by rudder_gain * delta (the angle is exaggerated, the size is not)
-//   map       bottom-left inset, top view (north up): the balloon's ground track and the desired orbit
-//             (the ground line world y = -y_d, frames.h) with 500 m grid lines
-//   text      top-left: t, y, y_d, y - y_d, delta, psi
+//   sail      bottom-right inset, true scale, seen from above with the nose to the right: wing,
+//   boom
+//             and rudder. The MJCF's rudder geom is fixed to the sail body, so it is shown as a
+//             translucent ghost at delta = 0, and the deflected rudder is an extra box turned about
+//             the hinge (site "rudder_hinge") by rudder_gain * Overlay::delta (the angle may be
+//             exaggerated, the size is not; the inset says by how much)
+//   map       bottom-left inset, top view, north up: the balloon's ground track (yellow), the
+//   desired
+//             orbit (green: the ground line world y = -y_d, frames.h, drawn ahead of the balloon
+//             and as its history), 500 m grid lines, balloon and sail ground points
+//   text      top-left: t, y, y_d, y - y_d, delta, psi; optional title at the top
+// Each view has its own clip planes (overview 10 m .. 200 km, close-ups 0.1 m .. 2 km). The skybox
+// and haze are drawn in the overview only (a full-screen textured pass costs about a third of a
+// frame in Mesa's software rasterizer); the close-ups have a black background.
 //
-// Coordinates: MuJoCo world (x east, y north, z up). The paper's y (south) and y_d are converted with
-// frames.h only. For float precision far from the origin (the balloon drifts ~250 km east in 10000 s)
-// the renderer shifts its scratch copy of the state east-west by a multiple of the ground texture's
-// period, so the picture is unchanged.
+// Coordinates: MuJoCo world (x east, y north, z up). The paper's y (south) and y_d are converted
+// with frames.h only. For float precision far from the origin (the balloon drifts ~250 km east in
+// 10000 s) the renderer shifts its scratch copy of the state east-west by a multiple of the ground
+// texture's period, so the picture is unchanged.
 //
-// The renderer owns a copy of the model (mj_copyModel): it may raise the offscreen buffer size and
-// change visual settings without touching the simulation's model, and it computes the kinematics of
-// the frame in its own mjData from the caller's qpos, so Render() takes the simulation's data const.
+// The renderer owns a copy of the model (mj_copyModel): it raises the offscreen buffer to the frame
+// size and changes visual settings (ground size, haze, anti-aliasing) without touching the
+// simulation's model, and it computes the kinematics of the frame in its own mjData from the
+// caller's qpos, so Render() takes the simulation's data const. One thread per renderer (its OpenGL
+// context is current in the calling thread).
 #ifndef STRATOSAT_RENDER_FRAME_RENDERER_H_
 #define STRATOSAT_RENDER_FRAME_RENDERER_H_
 
@@ -121,7 +131,7 @@ class FrameRenderer {
   mjvGLCamera glcam_[kNumViews];
   mjrRect rects_[kNumViews];
   bool rendered_[kNumViews] = {};
-  double shift_x_ = 0;       // world x subtracted from the scratch state [m]
+  double shift_x_ = 0;        // world x subtracted from the scratch state [m]
   double ground_period_ = 0;  // ground texture period along x and y [m]
   double scale_ = 1;          // height / 720
   int body_balloon_ = -1, body_sail_ = -1, geom_rudder_ = -1, geom_ground_ = -1, geom_tether_ = -1;

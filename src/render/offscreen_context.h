@@ -3,8 +3,8 @@
 //
 // MuJoCo 2.2.2 renders into its own offscreen framebuffer object (mjFB_OFFSCREEN, sized by the
 // model's <visual><global offwidth offheight>), so the OSMesa buffer bound here only has to exist;
-// it is kept small. MuJoCo's GL loader finds OSMesaGetProcAddress in the process (this library links
-// libOSMesa), so mjr_makeContext works once a context of this class is current.
+// it is kept small. MuJoCo's GL loader finds OSMesaGetProcAddress in the process (this library
+// links libOSMesa), so mjr_makeContext works once a context of this class is current.
 //
 // An OpenGL context is current in one thread at a time: create, use and destroy it in one thread.
 #ifndef STRATOSAT_RENDER_OFFSCREEN_CONTEXT_H_

@@ -1,9 +1,9 @@
-// A simulation rendered to an MP4: the video samples simulated time, the simulation steps at its own
-// step in between.
+// A simulation rendered to an MP4: the video samples simulated time, the simulation steps at its
+// own step in between.
 //
 // Frame k shows the state at t_k = k * speed / fps [s] (speed: simulated seconds per video second),
-// for k = 0 .. n - 1 with n = max(1, ceil(duration * fps / speed)): 10000 s at the defaults (30 fps,
-// speed 250) is 1200 frames, 40 s of video.
+// for k = 0 .. n - 1 with n = max(1, ceil(duration * fps / speed)): 10000 s at the defaults (30
+// fps, speed 250) is 1200 frames, 40 s of video.
 #ifndef STRATOSAT_RENDER_RENDER_RUN_H_
 #define STRATOSAT_RENDER_RENDER_RUN_H_
 
@@ -28,11 +28,11 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-  int frames = 0;             // frames written
-  double wall_s = 0;          // total wall time [s]
-  double render_s = 0;        // rendering and readback [s]
-  double encode_s = 0;        // handing frames to ffmpeg, and its finish [s]
-  double simulate_s = 0;      // advance() [s]
+  int frames = 0;         // frames written
+  double wall_s = 0;      // total wall time [s]
+  double render_s = 0;    // rendering and readback [s]
+  double encode_s = 0;    // handing frames to ffmpeg, and its finish [s]
+  double simulate_s = 0;  // advance() [s]
 };
 
 // Renders sim from its current state to duration [s] of simulated time into opts.out.

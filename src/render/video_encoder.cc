@@ -29,7 +29,8 @@ std::string ShellQuote(const std::string& s) {
 
 std::string TempPath(const std::string& out) {
   const std::string ext = ".mp4";
-  const bool has_ext = out.size() >= ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0;
+  const bool has_ext =
+      out.size() >= ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0;
   return (has_ext ? out.substr(0, out.size() - ext.size()) : out) + ".tmp.mp4";
 }
 

@@ -1,9 +1,9 @@
 // H.264 MP4 encoding through a pipe to the ffmpeg program: raw RGB frames in, a file out.
 //
-// ffmpeg writes OUT.tmp.mp4 (beside OUT); Close() waits for it and renames the file to OUT only when
-// ffmpeg succeeded, so an interrupted or failed run never leaves a half-written video under the
-// final name (as AtomicFile does for text outputs). A VideoEncoder destroyed without Close() stops
-// ffmpeg and removes the temporary file.
+// ffmpeg writes OUT.tmp.mp4 (beside OUT); Close() waits for it and renames the file to OUT only
+// when ffmpeg succeeded, so an interrupted or failed run never leaves a half-written video under
+// the final name (as AtomicFile does for text outputs). A VideoEncoder destroyed without Close()
+// stops ffmpeg and removes the temporary file.
 #ifndef STRATOSAT_RENDER_VIDEO_ENCODER_H_
 #define STRATOSAT_RENDER_VIDEO_ENCODER_H_
 
