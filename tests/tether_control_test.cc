@@ -16,7 +16,7 @@ TEST(TetherControlTest, DesignModelBetaFollowsEquation11) {
   const ControllerConfig c;
   const State s = MidManeuverState();
   const TetherReference ref = BalloonTracking(p, c, Trajectory(), 4800, s.q, s.qd);
-  const SailForceDemand d = TetherControl(model, c, s.q, s.qd, ref);
+  const SailForceDemand d = TetherControl(model, c, s.q, s.qd, model.Aero(s.q, s.qd, 0.0), ref);
   // beta'' of the design flow equals Delta_2 = beta_d'' + k_d2 beta_e' + k_p2 beta_e, so the error
   // obeys beta_e'' + k_d2 beta_e' + k_p2 beta_e = 0; one 5x5 LDLT solve: a few ulps of |Delta_2|
   const double want = ref.beta_d_ddot + c.k_d2 * (ref.beta_d_dot - s.qd[kBeta]) +
@@ -51,7 +51,7 @@ TEST(TetherControlTest, SailForcePushesTetherTowardReference) {
   s.q << 0, 0, -35000, 0, 0.01, 0;
   s.qd << p.V35, 0, 0, 0, 0, 0;
   TetherReference ref;  // beta_d = 0
-  const SailForceDemand d = TetherControl(model, c, s.q, s.qd, ref);
+  const SailForceDemand d = TetherControl(model, c, s.q, s.qd, model.Aero(s.q, s.qd, 0.0), ref);
   // gravity alone would already swing it back (K sin(beta)); the demand adds -k_p2 beta on top,
   // but as a force it must be smaller than the force that holds the tether at 0.01 rad statically
   const double hold = (p.m_T * p.g_T / 2 + p.m_S * p.g_S) * std::tan(0.01);
