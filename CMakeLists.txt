@@ -73,7 +73,7 @@ target_link_libraries(stratosat_validation PUBLIC stratosat_engine stratosat_ana
 # the CLI's subcommands as a library (the executable only parses arguments)
 add_library(stratosat_app src/commands.cc src/atomic_file.cc src/scenario.cc src/scenario_run.cc
                           src/run_metrics.cc)
-target_link_libraries(stratosat_app PUBLIC stratosat_validation stratosat_control
+target_link_libraries(stratosat_app PUBLIC stratosat_validation stratosat_control stratosat_render
                                            nlohmann_json::nlohmann_json)
 
 add_executable(stratosat src/cli/main.cc)

@@ -8,7 +8,5 @@ bash tools/setup.sh
 out=out/paper_orbit_change
 ./build/stratosat run scenarios/paper_orbit_change.toml --out "$out" "$@"
 /usr/bin/python3 tools/plot_fig2.py "$out/timeseries.csv" --out "$out"
-if ./build/stratosat help render >/dev/null 2>&1 || ./build/stratosat render --help >/dev/null 2>&1; then
-  ./build/stratosat render scenarios/paper_orbit_change.toml --out "$out/video.mp4"
-fi
+./build/stratosat render scenarios/paper_orbit_change.toml --out "$out/video.mp4"
 echo "outputs in $out/"

@@ -1,11 +1,13 @@
 #include "commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 
 #include "atomic_file.h"
 #include "mjcf_builder.h"
 #include "params.h"
+#include "render/render_run.h"
 #include "scenario.h"
 #include "scenario_run.h"
 #include "validation.h"
@@ -72,6 +74,48 @@ int RunScenarioCommand(const RunOptions& o) {
   if (r.completed) return 0;
   std::cerr << "error: " << r.summary.value("error", std::string("run did not complete")) << "\n";
   return r.summary["status"] == "interrupted" ? 4 : 3;
+}
+
+int RunRenderCommand(const RenderCommandOptions& o) {
+  const Scenario sc = LoadScenario(o.scenario);
+  RenderOptions ro;
+  ParseSize(o.size, &ro.width, &ro.height);
+  ro.fps = o.fps;
+  // the whole run in about 40 s of video unless a speed is given
+  ro.speed = o.speed > 0 ? o.speed : std::max(sc.duration / 40.0, 1e-3);
+  ro.out = o.out.empty() ? "out/" + sc.name + "/video.mp4" : o.out;
+  ro.progress = o.progress;
+  ro.style.title = sc.name;
+  ScenarioRun run(sc, "mujoco");
+  const Trajectory& traj = sc.trajectory;
+  const bool closed = !sc.open_loop;
+  auto advance = [&](EngineSim&, double t) {
+    while (!run.done() && run.time() < t - 0.5 * sc.dt) {
+      if (InterruptRequested()) throw DivergenceError(run.time(), "interrupted by a signal");
+      run.Step();
+    }
+  };
+  auto overlay = [&](EngineSim& sim) {
+    const State s = sim.GetState();
+    Overlay ov;
+    ov.t = run.time();
+    ov.y = s.q[kY];
+    if (closed) ov.y_d = traj.Eval(ov.t)[0];
+    ov.delta = sim.Delta();
+    ov.psi = s.q[kPsi];
+    return ov;
+  };
+  ScopedInterruptHandler interrupt_handler;
+  try {
+    const RenderStats st = RenderRun(*run.engine(), advance, overlay, sc.duration, ro);
+    std::cerr << "wrote " << ro.out << " (" << st.frames << " frames at " << ro.width << "x"
+              << ro.height << ", " << st.wall_s << " s: simulate " << st.simulate_s << " s, render "
+              << st.render_s << " s, encode " << st.encode_s << " s)\n";
+  } catch (const DivergenceError& e) {
+    std::cerr << "error: " << e.what() << " (no video written)\n";
+    return InterruptRequested() ? 4 : 3;
+  }
+  return 0;
 }
 
 int RunExport(const ExportOptions& o) {

@@ -51,6 +51,17 @@ void WriteRow(std::ostream& out, const Sample& s) {
 
 bool InterruptRequested() { return g_interrupt != 0; }
 
+ScopedInterruptHandler::ScopedInterruptHandler() {
+  g_interrupt = 0;
+  old_int_ = std::signal(SIGINT, OnSignal);
+  old_term_ = std::signal(SIGTERM, OnSignal);
+}
+
+ScopedInterruptHandler::~ScopedInterruptHandler() {
+  std::signal(SIGINT, old_int_);
+  std::signal(SIGTERM, old_term_);
+}
+
 std::string TimeseriesHeader() {
   return "t_s,x_m,y_m,z_m,alpha_rad,beta_rad,psi_rad,xd_mps,yd_mps,zd_mps,alphad_radps,betad_radps,"
          "psid_radps,delta_rad,y_d_m,beta_d_rad,psi_d_rad,beta_S_rad,V_S_mps,A_B1_N,A_B2_N,A_S1_N,"
@@ -169,9 +180,7 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   AtomicFile csv(out.out_dir + "/timeseries.csv");
   csv.stream() << TimeseriesHeader() << '\n';
 
-  g_interrupt = 0;
-  auto old_int = std::signal(SIGINT, OnSignal);
-  auto old_term = std::signal(SIGTERM, OnSignal);
+  ScopedInterruptHandler interrupt_handler;
   const bool bar = out.progress && isatty(STDERR_FILENO);
 
   RunMetrics metrics;
@@ -212,8 +221,6 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
     fail_time = e.time;
   }
   if (bar) std::fprintf(stderr, "\n");
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   RunResult r;

@@ -84,7 +84,19 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
 // the column header of timeseries.csv (names with units)
 std::string TimeseriesHeader();
 
-// SIGINT / SIGTERM end a running scenario cleanly (RunScenario installs the handler)
+// SIGINT / SIGTERM end a running scenario cleanly: while a ScopedInterruptHandler lives, the
+// signals only set a flag that the run loops check (RunScenario and the render command use one)
+class ScopedInterruptHandler {
+ public:
+  ScopedInterruptHandler();
+  ~ScopedInterruptHandler();
+  ScopedInterruptHandler(const ScopedInterruptHandler&) = delete;
+  ScopedInterruptHandler& operator=(const ScopedInterruptHandler&) = delete;
+
+ private:
+  void (*old_int_)(int);
+  void (*old_term_)(int);
+};
 bool InterruptRequested();
 
 }  // namespace stratosat

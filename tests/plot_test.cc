@@ -1,5 +1,5 @@
-// Tests of tools/plot_fig2.py (the paper's Figure 2 from a run's timeseries.csv), run with the Python
-// that has matplotlib (STRATOSAT_PLOT_PYTHON, /usr/bin/python3 by default).
+// Tests of tools/plot_fig2.py (the paper's Figure 2 from a run's timeseries.csv), run with the
+// Python that has matplotlib (STRATOSAT_PLOT_PYTHON, /usr/bin/python3 by default).
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -19,11 +19,10 @@ const std::string kScript = std::string(STRATOSAT_SOURCE_DIR) + "/tools/plot_fig
 const std::string kPython = STRATOSAT_PLOT_PYTHON;
 
 const std::vector<std::string> kColumns = {
-    "t_s",        "x_m",         "y_m",         "z_m",          "alpha_rad",   "beta_rad",
-    "psi_rad",    "xd_mps",      "yd_mps",      "zd_mps",       "alphad_radps", "betad_radps",
-    "psid_radps", "delta_rad",   "y_d_m",       "beta_d_rad",   "psi_d_rad",   "beta_S_rad",
-    "V_S_mps",    "A_B1_N",      "A_B2_N",      "A_S1_N",       "A_S2_N",      "A_R1_N",
-    "A_R2_N"};
+    "t_s",    "x_m",        "y_m",       "z_m",          "alpha_rad",   "beta_rad",   "psi_rad",
+    "xd_mps", "yd_mps",     "zd_mps",    "alphad_radps", "betad_radps", "psid_radps", "delta_rad",
+    "y_d_m",  "beta_d_rad", "psi_d_rad", "beta_S_rad",   "V_S_mps",     "A_B1_N",     "A_B2_N",
+    "A_S1_N", "A_S2_N",     "A_R1_N",    "A_R2_N"};
 
 std::string TempDir() {
   std::string pattern = (fs::path(testing::TempDir()) / "plot_test_XXXXXX").string();
@@ -105,9 +104,9 @@ TEST_F(PlotTest, MissingColumnFails) {
 
 TEST_F(PlotTest, MissingFileFails) {
   EXPECT_EQ(RunScript("'" + dir_ + "/none.csv' --out '" + dir_ + "'"), 2);
-  EXPECT_EQ(RunScript("--compare '" + dir_ + "/none.csv' '" + dir_ + "/none2.csv' --out '" + dir_ +
-                      "'"),
-            2);
+  EXPECT_EQ(
+      RunScript("--compare '" + dir_ + "/none.csv' '" + dir_ + "/none2.csv' --out '" + dir_ + "'"),
+      2);
 }
 
 TEST_F(PlotTest, ComparesTwoRuns) {

@@ -1,9 +1,8 @@
-// Tests of the headless renderer and the MP4 encoder (src/render/): frames render without a display,
-// show what they should where the camera projects it, and encode to a video ffprobe can read.
+// Tests of the headless renderer and the MP4 encoder (src/render/): frames render without a
+// display, show what they should where the camera projects it, and encode to a video ffprobe can
+// read.
 #include <gtest/gtest.h>
 #include <stdlib.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -96,11 +95,11 @@ std::string Run(const std::string& cmd, int* status) {
 // ffprobe's frame count and size of the first video stream; false if it cannot read the file
 bool Probe(const std::string& path, int* frames, int* width, int* height) {
   int status = 0;
-  const std::string out = Run(
-      "ffprobe -v error -count_frames -select_streams v:0 "
-      "-show_entries stream=nb_read_frames,width,height -of csv=p=0 '" +
-          path + "'",
-      &status);
+  const std::string out =
+      Run("ffprobe -v error -count_frames -select_streams v:0 "
+          "-show_entries stream=nb_read_frames,width,height -of csv=p=0 '" +
+              path + "'",
+          &status);
   // csv fields in ffprobe's stream order: width, height, nb_read_frames
   return status == 0 && std::sscanf(out.c_str(), "%d,%d,%d", width, height, frames) == 3;
 }
@@ -168,6 +167,23 @@ TEST_F(RenderTest, FramesShowBalloonMarkerSkyAndGround) {
   }
 }
 
+TEST_F(RenderTest, TexturedStyleRenders) {
+  // the model's skybox and checker ground instead of the untextured defaults
+  const Params p = TestParams();
+  EngineSim sim(p, 0.1);
+  sim.SetState(PaperStart());
+  FrameStyle style;
+  style.textures = true;
+  constexpr int kW = 640, kH = 360;
+  FrameRenderer r(sim.model(), kW, kH, style);
+  std::vector<unsigned char> img;
+  r.Render(sim.data(), OverlayOf(sim), img);
+  const int b = mj_name2id(sim.model(), mjOBJ_BODY, mjcf_names::kBalloon);
+  double col = 0, row = 0;
+  ASSERT_TRUE(r.Project(FrameRenderer::kOverview, sim.data()->xpos + 3 * b, &col, &row));
+  EXPECT_TRUE(FoundNear(img, kW, kH, col, row, 2, IsGold));
+}
+
 TEST_F(RenderTest, RudderVisiblyDeflects) {
   const Params p = TestParams();
   EngineSim sim(p, 0.1);
@@ -199,8 +215,7 @@ TEST_F(RenderTest, RudderVisiblyDeflects) {
     centroid[k][1] = sr / n;
   }
   // 2 x 0.5 rad drawn (gain 5) moves the rudder's centre by about 0.5 m, dozens of pixels
-  const double moved =
-      std::hypot(centroid[1][0] - centroid[0][0], centroid[1][1] - centroid[0][1]);
+  const double moved = std::hypot(centroid[1][0] - centroid[0][0], centroid[1][1] - centroid[0][1]);
   std::printf("rudder centroid moved %.1f pixels between delta = -0.1 and +0.1 rad\n", moved);
   EXPECT_GT(moved, 5.0);
 }

@@ -3,6 +3,8 @@
 //   stratosat validate [--params FILE] [--out FILE.json]   engine vs analytic figures as JSON
 //   stratosat run SCENARIO [--out DIR] [--engine mujoco|analytic]
 //                                                          -> DIR/timeseries.csv, DIR/summary.json
+//   stratosat render SCENARIO [--out FILE.mp4] [--size WxH] [--fps F] [--speed N]
+//                                                          headless MP4 of the MuJoCo run
 //   stratosat export-mjcf [--params FILE] [--out FILE.xml]  the MJCF generated from the parameters
 //
 // Exit codes: 0 success, 1 internal error, 2 bad input, 3 diverged, 4 interrupted (SIGINT/SIGTERM).
@@ -34,6 +36,16 @@ int main(int argc, char** argv) {
   run->add_option("--out", ro.out, "output folder (default: out/<scenario name>)");
   run->add_flag("--no-progress", [&](std::int64_t) { ro.progress = false; }, "no progress bar");
 
+  RenderCommandOptions vo2;
+  auto* render = app.add_subcommand("render", "render a scenario's MuJoCo run to an MP4 (headless)");
+  render->add_option("scenario", vo2.scenario, "scenario file (TOML)")->required();
+  render->add_option("--out", vo2.out, "video file (default: out/<scenario name>/video.mp4)");
+  render->add_option("--size", vo2.size, "frame size WxH (default 1280x720)");
+  render->add_option("--fps", vo2.fps, "frames per second (default 30)");
+  render->add_option("--speed", vo2.speed,
+                     "simulated seconds per video second (default: the run in 40 s of video)");
+  render->add_flag("--no-progress", [&](std::int64_t) { vo2.progress = false; }, "no progress bar");
+
   ExportOptions eo;
   eo.params = default_params;
   auto* exp = app.add_subcommand("export-mjcf", "write the MJCF generated from the parameters");
@@ -61,6 +73,7 @@ int main(int argc, char** argv) {
   try {
     if (*validate) return RunValidate(vo);
     if (*run) return RunScenarioCommand(ro);
+    if (*render) return RunRenderCommand(vo2);
     if (*exp) return RunExport(eo);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -28,6 +28,9 @@ constexpr float kRudderRgba[4] = {0.9f, 0.08f, 0.08f, 1.0f};
 constexpr float kGhostRgba[4] = {0.85f, 0.85f, 0.9f, 0.55f};  // the MJCF rudder, fixed at delta = 0
 constexpr float kWindRgba[4] = {0.55f, 0.85f, 1.0f, 1.0f};
 constexpr float kInvisible[4] = {0, 0, 0, 0};
+constexpr float kGroundRgba[4] = {0.28f, 0.335f, 0.24f, 1.0f};    // plain ground
+constexpr float kGroundGridRgba[4] = {0.4f, 0.46f, 0.36f, 1.0f};  // its 10 km grid
+constexpr float kHazeRgba[4] = {0.33f, 0.45f, 0.66f, 1.0f};       // fog and sky backdrop
 
 // lengths of the decor, as fractions of the view's camera distance [-]
 constexpr double kBalloonMarker = 0.011;  // overview balloon marker radius
@@ -43,10 +46,12 @@ constexpr double kCloseNear = 0.1, kCloseFar = 2000;
 
 // in the sail inset the tether is drawn with this radius instead of the MJCF's exaggerated 1 m [m]
 constexpr double kSailViewTetherRadius = 0.03;
-// map inset grid spacing [m]
-constexpr double kMapGrid = 500;
-// ground track: drawn points at full resolution near the balloon, then decimated [-]
-constexpr int kTrackRecent = 150, kTrackMaxDrawn = 350;
+// map inset and overview ground grid spacing [m]
+constexpr double kMapGrid = 500, kGroundGrid = 10e3;
+// the overview's sky backdrop: a wall this far beyond the lookat point, inside the far clip [m]
+constexpr double kBackdropDistance = 150e3;
+// ground track: most segments drawn per view [-]
+constexpr int kTrackMaxSegments = 80;
 
 int FontScaleFor(int height) {
   // 150 % at 720 rows, in MuJoCo's steps of 50 %
@@ -122,11 +127,15 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
       m_->mat_texrepeat[2 * mat + 1] *= grow;
     }
     m_->geom_size[3 * geom_ground_ + 2] = m_->geom_size[3 * geom_ground_] / 8;
+    if (!style.textures) {
+      // a plain ground of the checker's mean colour (the overview draws a grid on it)
+      m_->geom_matid[geom_ground_] = -1;
+      std::memcpy(m_->geom_rgba + 4 * geom_ground_, kGroundRgba, sizeof kGroundRgba);
+    }
     // haze over the distant ground, the colour of the sky's lower part
     m_->vis.map.fogstart = static_cast<float>(60e3 / m_->stat.extent);
     m_->vis.map.fogend = static_cast<float>(kOverviewFar / m_->stat.extent);
-    const float fog[4] = {0.33f, 0.45f, 0.66f, 1.0f};
-    std::memcpy(m_->vis.rgba.fog, fog, sizeof fog);
+    std::memcpy(m_->vis.rgba.fog, kHazeRgba, sizeof kHazeRgba);
   } else {
     geom_ground_ = -1;
   }
@@ -146,7 +155,6 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
   }
   scn_.flags[mjRND_SHADOW] = 0;
   scn_.flags[mjRND_REFLECTION] = 0;
-  scn_.flags[mjRND_SKYBOX] = 1;
 
   // layout (OpenGL rectangles: origin at the bottom left); insets 30 % of the frame
   const int iw = static_cast<int>(0.30 * width) & ~1, ih = static_cast<int>(0.30 * height) & ~1;
@@ -280,10 +288,13 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
     }
     case kMap: {
       const double yd_W = std::isnan(o.y_d) ? pb[1] : PaperToWorld({0.0, o.y_d, 0.0})[1];
+      // zoomed out as far as needed to show both the balloon and the orbit, which are kept in the
+      // lower three quarters (the title covers the top)
+      map_half_h_ = std::max(style_.map_half_height, std::fabs(pb[1] - yd_W) + 500.0);
       cam.lookat[0] = pb[0];
-      cam.lookat[1] = 0.5 * (pb[1] + yd_W);
+      cam.lookat[1] = 0.5 * (pb[1] + yd_W) + 0.2 * map_half_h_;
       cam.lookat[2] = 0;
-      cam.distance = style_.map_half_height / std::tan(0.5 * m_->vis.global.fovy / kRadToDeg);
+      cam.distance = map_half_h_ / std::tan(0.5 * m_->vis.global.fovy / kRadToDeg);
       cam.azimuth = 90;  // north up, east right
       cam.elevation = -90;
       znear = kOverviewNear;
@@ -297,7 +308,7 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
       return;
   }
   mjv_updateScene(m_, d_, &opt_, nullptr, &cam, mjCAT_ALL, &scn_);
-  PlaceGround(cam.lookat);
+  PlaceGround(v, cam.lookat);
   switch (v) {
     case kOverview:
       AddOverviewDecor(o);
@@ -312,8 +323,8 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
       break;
   }
   SetClip(znear, zfar);
-  // the skybox is a full-screen textured pass, about a third of a frame's cost: the overview only
-  scn_.flags[mjRND_SKYBOX] = v == kOverview;
+  // the skybox is a full-screen textured pass: the overview only, and only with textures
+  scn_.flags[mjRND_SKYBOX] = v == kOverview && style_.textures;
   scn_.flags[mjRND_FOG] = v == kOverview && geom_ground_ >= 0;
   glcam_[v] = mjv_averageCamera(scn_.camera, scn_.camera + 1);
   mjr_render(rects_[v], &scn_, &con_);
@@ -328,9 +339,10 @@ void FrameRenderer::AddOverviewDecor(const Overlay&) {
   const mjtNum* pb = d_->xpos + 3 * body_balloon_;
   const mjtNum* ps = d_->xpos + 3 * body_sail_;
   const double D = cam_[kOverview].distance;
+  if (!style_.textures) AddSkyAndGrid();
   AddLine(pb, ps, 2.5f * scale_, kTetherRgba);
   // dashed plumb line from the balloon to its ground point
-  constexpr int kDashes = 40;
+  constexpr int kDashes = 25;
   for (int i = 0; i < kDashes; ++i) {
     const double f0 = (i + 0.0) / kDashes, f1 = (i + 0.5) / kDashes;
     const double a[3] = {pb[0], pb[1], pb[2] * (1 - f0)}, b[3] = {pb[0], pb[1], pb[2] * (1 - f1)};
@@ -360,7 +372,43 @@ void FrameRenderer::AddOverviewDecor(const Overlay&) {
     const double lp[3] = {a[0], a[1], a[2] + 0.025 * D};
     AddLabel(lp, label);
   }
-  AddTrack(5.0, 2.0f * scale_, true);
+  // the ground the overview can show: within its far clip plane
+  const double x_true = cam_[kOverview].lookat[0] + shift_x_;
+  AddTrack(5.0, 2.0f * scale_, x_true - kOverviewFar, x_true + kOverviewFar, 60e3);
+}
+
+void FrameRenderer::AddSkyAndGrid() {
+  const mjvCamera& cam = cam_[kOverview];
+  const double az = cam.azimuth / kRadToDeg;
+  const double fwd[2] = {std::cos(az), std::sin(az)};
+  // sky: a vertical wall facing the camera beyond the lookat point, lit by the headlight and fogged
+  // to the haze colour (untextured: far cheaper than the skybox in a software rasterizer)
+  const double c[3] = {cam.lookat[0] + kBackdropDistance * fwd[0],
+                       cam.lookat[1] + kBackdropDistance * fwd[1], 0.0};
+  // box frame: x along the camera's right, y toward the camera, z up
+  const double mat[9] = {fwd[1], -fwd[0], 0, -fwd[0], -fwd[1], 0, 0, 0, 1};
+  double R[9];
+  mju_transpose(R, mat, 3, 3);  // columns = box axes in world
+  const double size[3] = {2 * kBackdropDistance, 10.0, kBackdropDistance};
+  mjvGeom* g = NewGeom();
+  if (g) {
+    mjv_initGeom(g, mjGEOM_BOX, size, c, R, kHazeRgba);
+    g->category = mjCAT_DECOR;
+    g->emission = 0.2f;
+  }
+  // a ground grid fixed on the ground (multiples of kGroundGrid in true world coordinates)
+  const double half = 100e3;
+  const double x0 = cam.lookat[0] + shift_x_, y0 = cam.lookat[1];
+  const double gx0 = kGroundGrid * std::floor((x0 - half) / kGroundGrid);
+  const double gy0 = kGroundGrid * std::floor((y0 - half) / kGroundGrid);
+  for (double gx = gx0; gx <= x0 + half; gx += kGroundGrid) {
+    const double a[3] = {WorldX(gx), y0 - half, 2.0}, b[3] = {WorldX(gx), y0 + half, 2.0};
+    AddLine(a, b, 1.0f * scale_, kGroundGridRgba);
+  }
+  for (double gy = gy0; gy <= y0 + half; gy += kGroundGrid) {
+    const double a[3] = {WorldX(x0 - half), gy, 2.0}, b[3] = {WorldX(x0 + half), gy, 2.0};
+    AddLine(a, b, 1.0f * scale_, kGroundGridRgba);
+  }
 }
 
 void FrameRenderer::AddSailDecor(const Overlay& o) {
@@ -402,7 +450,7 @@ void FrameRenderer::AddSailDecor(const Overlay& o) {
 
 void FrameRenderer::AddMapDecor(const Overlay&) {
   const mjvCamera& cam = cam_[kMap];
-  const double half_h = style_.map_half_height;
+  const double half_h = map_half_h_;
   const double half_w = half_h * rects_[kMap].width / rects_[kMap].height;
   // grid lines, fixed on the ground (true world coordinates, multiples of kMapGrid)
   const double x0 = cam.lookat[0] + shift_x_, y0 = cam.lookat[1];
@@ -416,7 +464,7 @@ void FrameRenderer::AddMapDecor(const Overlay&) {
     const double a[3] = {WorldX(x0 - half_w), gy, 1.0}, b[3] = {WorldX(x0 + half_w), gy, 1.0};
     AddLine(a, b, 1.0f * scale_, kGridRgba);
   }
-  AddTrack(2.0, 2.5f * scale_, false);
+  AddTrack(2.0, 2.5f * scale_, x0 - 1.2 * half_w, x0 + 1.2 * half_w, 2 * half_w);
   const mjtNum* pb = d_->xpos + 3 * body_balloon_;
   const mjtNum* ps = d_->xpos + 3 * body_sail_;
   const double r = kMapMarker * cam.distance;
@@ -431,18 +479,22 @@ void FrameRenderer::AddMapDecor(const Overlay&) {
   AddLabel(ls, "sail");
 }
 
-void FrameRenderer::AddTrack(double z, float width_px, bool overview) {
+void FrameRenderer::AddTrack(double z, float width_px, double x_min, double x_max, double ahead) {
   if (track_.empty()) return;
-  // indices drawn: the newest kTrackRecent points, then every stride-th older one
+  // the points with x_min <= x <= x_max (true world x) and their neighbours, evenly thinned to at
+  // most kTrackMaxSegments: every line is a draw call with its own state changes, expensive in a
+  // software rasterizer
   const int n = static_cast<int>(track_.size());
-  const int older = std::max(0, n - kTrackRecent);
-  const int stride = std::max(1, older / std::max(1, kTrackMaxDrawn - kTrackRecent));
+  int first = 0, last = n - 1;
+  while (first < n - 1 && track_[first + 1].x < x_min) ++first;
+  while (last > first && track_[last - 1].x > x_max) --last;
+  const int stride = std::max(1, (last - first + kTrackMaxSegments - 1) / kTrackMaxSegments);
   std::vector<int> idx;
-  for (int i = 0; i < older; i += stride) idx.push_back(i);
-  for (int i = older; i < n; ++i) idx.push_back(i);
+  for (int i = last; i >= first; i -= stride) idx.push_back(i);  // from the newest backwards
+  if (idx.back() != first) idx.push_back(first);
   for (size_t k = 1; k < idx.size(); ++k) {
-    const TrackPoint& p = track_[idx[k - 1]];
-    const TrackPoint& q = track_[idx[k]];
+    const TrackPoint& p = track_[idx[k]];
+    const TrackPoint& q = track_[idx[k - 1]];
     const double a[3] = {WorldX(p.x), p.y, z}, b[3] = {WorldX(q.x), q.y, z};
     AddLine(a, b, width_px, kTrackRgba);
     if (!std::isnan(p.y_d) && !std::isnan(q.y_d)) {
@@ -451,17 +503,15 @@ void FrameRenderer::AddTrack(double z, float width_px, bool overview) {
     }
   }
   // the current desired orbit, ahead of the balloon (east, the direction of flight)
-  const TrackPoint& last = track_.back();
-  if (!std::isnan(last.y_d)) {
-    const double ahead = overview ? 60e3 : 20e3;
-    const double a[3] = {WorldX(last.x), last.y_d, z}, b[3] = {WorldX(last.x) + ahead, last.y_d, z};
+  const TrackPoint& now = track_.back();
+  if (!std::isnan(now.y_d)) {
+    const double a[3] = {WorldX(now.x), now.y_d, z}, b[3] = {WorldX(now.x) + ahead, now.y_d, z};
     AddLine(a, b, width_px, kOrbitRgba);
   }
 }
 
-void FrameRenderer::PlaceGround(const double lookat[3]) {
+void FrameRenderer::PlaceGround(View v, const double lookat[3]) {
   if (geom_ground_ < 0) return;
-
   for (int i = 0; i < scn_.ngeom; ++i) {
     mjvGeom& g = scn_.geoms[i];
     if (g.objtype != mjOBJ_GEOM || g.objid != geom_ground_) continue;
@@ -469,6 +519,10 @@ void FrameRenderer::PlaceGround(const double lookat[3]) {
       // lookat is in the shifted frame, whose origin is a whole number of periods from the true one
       g.pos[k] = static_cast<float>(
           ground_period_ > 0 ? ground_period_ * std::round(lookat[k] / ground_period_) : lookat[k]);
+    }
+    // seen from straight above the plain ground is lit fully: darker, so the tracks stand out
+    if (v == kMap && !style_.textures) {
+      for (int k = 0; k < 3; ++k) g.rgba[k] *= 0.55f;
     }
   }
 }

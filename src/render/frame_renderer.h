@@ -18,9 +18,11 @@
 //             orbit (green: the ground line world y = -y_d, frames.h, drawn ahead of the balloon
 //             and as its history), 500 m grid lines, balloon and sail ground points
 //   text      top-left: t, y, y_d, y - y_d, delta, psi; optional title at the top
-// Each view has its own clip planes (overview 10 m .. 200 km, close-ups 0.1 m .. 2 km). The skybox
-// and haze are drawn in the overview only (a full-screen textured pass costs about a third of a
-// frame in Mesa's software rasterizer); the close-ups have a black background.
+// Each view has its own clip planes (overview 10 m .. 200 km, close-ups 0.1 m .. 2 km). Speed: by
+// default nothing is textured (Mesa's software rasterizer switches shader variants whenever
+// texturing changes, which about doubles a frame's cost): the overview's sky is a haze-blue wall
+// and the ground is plain with a 10 km grid, both faded by haze; FrameStyle::textures restores the
+// model's skybox and checker ground. The close-ups have a black background.
 //
 // Coordinates: MuJoCo world (x east, y north, z up). The paper's y (south) and y_d are converted
 // with frames.h only. For float precision far from the origin (the balloon drifts ~250 km east in
@@ -61,8 +63,12 @@ struct FrameStyle {
   double overview_distance = 28000;  // overview camera distance from the tether midpoint [m]
   double overview_azimuth = 60;      // [deg], MuJoCo free camera (90: looking north)
   double overview_elevation = -12;   // [deg]
-  double map_half_height = 2500;     // map inset: half of the shown north-south extent [m]
+  double map_half_height = 2500;     // map inset: least half north-south extent shown [m]
   int multisamples = 0;              // anti-aliasing samples (4: smoother edges, ~2.5x the time)
+  // the model's skybox and ground texture (prettier; ~2x the time in Mesa's software rasterizer,
+  // which switches shader variants whenever texturing changes). false: a flat haze-blue sky
+  // backdrop, a plain ground and a 10 km grid on it
+  bool textures = false;
   // winds toward east at the balloon and at the sail [m/s], drawn as arrows; NaN: not drawn
   double wind_balloon = std::numeric_limits<double>::quiet_NaN();
   double wind_sail = std::numeric_limits<double>::quiet_NaN();
@@ -105,10 +111,11 @@ class FrameRenderer {
   void UpdateKinematics(const mjData* d);
   void RenderView(View v, const Overlay& o);
   void AddOverviewDecor(const Overlay& o);
+  void AddSkyAndGrid();
   void AddSailDecor(const Overlay& o);
   void AddMapDecor(const Overlay& o);
-  void AddTrack(double z, float width_px, bool overview);
-  void PlaceGround(const double lookat[3]);
+  void AddTrack(double z, float width_px, double x_min, double x_max, double ahead);
+  void PlaceGround(View v, const double lookat[3]);
   void SetClip(double znear, double zfar);
   mjvGeom* NewGeom();
   void AddLine(const double a[3], const double b[3], float width_px, const float rgba[4],
@@ -134,6 +141,7 @@ class FrameRenderer {
   double shift_x_ = 0;        // world x subtracted from the scratch state [m]
   double ground_period_ = 0;  // ground texture period along x and y [m]
   double scale_ = 1;          // height / 720
+  double map_half_h_ = 0;     // north-south half extent of the map in the last frame [m]
   int body_balloon_ = -1, body_sail_ = -1, geom_rudder_ = -1, geom_ground_ = -1, geom_tether_ = -1;
   int site_hinge_ = -1, jnt_x_ = -1;
   std::vector<TrackPoint> track_;

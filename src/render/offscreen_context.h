@@ -7,6 +7,7 @@
 // links libOSMesa), so mjr_makeContext works once a context of this class is current.
 //
 // An OpenGL context is current in one thread at a time: create, use and destroy it in one thread.
+// Mesa's llvmpipe rasterizes with LP_NUM_THREADS worker threads (default: one per core).
 #ifndef STRATOSAT_RENDER_OFFSCREEN_CONTEXT_H_
 #define STRATOSAT_RENDER_OFFSCREEN_CONTEXT_H_
 
