@@ -8,10 +8,10 @@
     <flag contact="disable" gravity="disable"/>
   </option>
   <size nuserdata="1"/>
-  <statistic extent="40000" center="0 0 27500" meansize="20"/>
+  <statistic extent="16000" center="0 0 27500" meansize="20"/>
   <visual>
-    <global offwidth="1280" offheight="720" fovy="45"/>
-    <map znear="0.00001" zfar="5"/>
+    <global offwidth="1280" offheight="720" fovy="45" azimuth="60" elevation="-8"/>
+    <map znear="0.00001" zfar="12"/>
     <quality shadowsize="0"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
   </visual>
@@ -35,7 +35,7 @@
         <joint name="tether_alpha" type="hinge" axis="0 1 -0"/>
         <joint name="tether_beta" type="hinge" axis="-1 -0 -0"/>
         <inertial pos="0 -0 -7500" mass="22.5" diaginertia="421875000 421875000 0.00028125000000000003"/>
-        <geom name="tether" type="capsule" fromto="0 0 0 0 -0 -15000" size="1" rgba="0.85 0.85 0.85 1"/>
+        <geom name="tether" type="capsule" fromto="0 0 0 0 -0 -15000" size="8" rgba="0.85 0.85 0.85 1"/>
         <body name="sail_gimbal" pos="0 -0 -15000">
           <joint name="sail_level_beta" type="hinge" axis="1 -0 -0"/>
           <joint name="sail_level_alpha" type="hinge" axis="0 -1 -0"/>

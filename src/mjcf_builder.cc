@@ -38,8 +38,9 @@ std::string BuildMjcf(const Params& p, double h0) {
   const double wing_chord = p.S_S / wing_span;
   const double rudder_span = std::sqrt(2.0 * std::max(p.S_R, 1e-6));
   const double rudder_chord = std::max(p.S_R, 1e-6) / rudder_span;
-  // the tether's display radius is exaggerated (real tethers are ~1 cm) so the viewer shows it
-  const double tether_display_radius = 1.0;
+  // the tether's display radius is exaggerated (real tethers are ~1 cm) so that MuJoCo's viewer
+  // shows it as a line from its default camera, 24 km away (stratosat's renderer draws its own)
+  const double tether_display_radius = 8.0;
   // the paper's z is down: a point below O_S by z in the sail frame is at local z = -z in MuJoCo
   const Vec3 c_sail = PaperToWorld({0.0, 0.0, p.z_OC});    // sail centre of mass, local
   const Vec3 a_sail = PaperToWorld({p.x_OA, 0.0, p.z_OA});  // sail aerodynamic centre, local
@@ -69,10 +70,12 @@ std::string BuildMjcf(const Params& p, double h0) {
        "  </option>\n";
   // one userdata slot holds the simulation context pointer for the callbacks (force_callbacks.h)
   x << "  <size nuserdata=\"1\"/>\n";
-  x << "  <statistic extent=\"40000\" center=\"0 0 " << F(h0 - p.l / 2) << "\" meansize=\"20\"/>\n";
+  // the viewer's default free camera looks at the tether's midpoint from 1.5 extent = 24 km, from
+  // the south-west and slightly above: the whole 15 km system fills the view
+  x << "  <statistic extent=\"16000\" center=\"0 0 " << F(h0 - p.l / 2) << "\" meansize=\"20\"/>\n";
   x << "  <visual>\n"
-       "    <global offwidth=\"1280\" offheight=\"720\" fovy=\"45\"/>\n"
-       "    <map znear=\"0.00001\" zfar=\"5\"/>\n"
+       "    <global offwidth=\"1280\" offheight=\"720\" fovy=\"45\" azimuth=\"60\" elevation=\"-8\"/>\n"
+       "    <map znear=\"0.00001\" zfar=\"12\"/>\n"
        "    <quality shadowsize=\"0\"/>\n"
        "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.6 0.6 0.6\"/>\n"
        "  </visual>\n";

@@ -44,8 +44,19 @@ constexpr double kMapMarker = 0.018;      // map markers radius
 constexpr double kOverviewNear = 10, kOverviewFar = 200e3;
 constexpr double kCloseNear = 0.1, kCloseFar = 2000;
 
-// in the sail inset the tether is drawn with this radius instead of the MJCF's exaggerated 1 m [m]
+// in the true-scale insets the tether is drawn with this radius instead of the MJCF's exaggerated
+// display radius [m]
 constexpr double kSailViewTetherRadius = 0.03;
+
+// the model's tether geom drawn at (nearly) true thickness in a true-scale inset
+void ThinTether(mjvScene& scn, int geom_tether) {
+  for (int i = 0; i < scn.ngeom; ++i) {
+    mjvGeom& g = scn.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid == geom_tether && g.type == mjGEOM_CAPSULE) {
+      g.size[0] = g.size[1] = static_cast<float>(kSailViewTetherRadius);
+    }
+  }
+}
 // map inset and overview ground grid spacing [m]
 constexpr double kMapGrid = 500, kGroundGrid = 10e3;
 // the overview's sky backdrop: a wall this far beyond the lookat point, inside the far clip [m]
@@ -313,6 +324,9 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
     case kOverview:
       AddOverviewDecor(o);
       break;
+    case kBalloon:
+      ThinTether(scn_, geom_tether_);
+      break;
     case kSail:
       AddSailDecor(o);
       break;
@@ -413,12 +427,11 @@ void FrameRenderer::AddSkyAndGrid() {
 
 void FrameRenderer::AddSailDecor(const Overlay& o) {
   // model geoms: the fixed rudder becomes a ghost, the tether is drawn thin
+  ThinTether(scn_, geom_tether_);
   for (int i = 0; i < scn_.ngeom; ++i) {
     mjvGeom& g = scn_.geoms[i];
-    if (g.objtype != mjOBJ_GEOM) continue;
-    if (g.objid == geom_rudder_) std::memcpy(g.rgba, kGhostRgba, sizeof kGhostRgba);
-    if (g.objid == geom_tether_ && g.type == mjGEOM_CAPSULE) {
-      g.size[0] = g.size[1] = static_cast<float>(kSailViewTetherRadius);
+    if (g.objtype == mjOBJ_GEOM && g.objid == geom_rudder_) {
+      std::memcpy(g.rgba, kGhostRgba, sizeof kGhostRgba);
     }
   }
   // deflected rudder: the model's rudder box turned about the hinge's vertical axis (the sail
