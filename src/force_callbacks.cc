@@ -12,16 +12,6 @@ namespace {
 
 static_assert(sizeof(EngineContext*) <= sizeof(mjtNum), "context pointer must fit a userdata slot");
 
-// force f_P (paper frame) at world point p_W on body b, as generalized force into qfrc
-void ApplyForceP(const mjModel* m, mjData* d, const Vec3& f_P, const mjtNum* p_W, int body,
-                 mjtNum* qfrc) {
-  mjtNum f_W[3];
-  PaperToWorld(f_P.data(), f_W);
-  mjtNum torque[3] = {0, 0, 0};
-  mjtNum point[3] = {p_W[0], p_W[1], p_W[2]};
-  mj_applyFT(m, d, f_W, torque, point, body, qfrc);
-}
-
 void PassiveCallback(const mjModel* m, mjData* d) {
   EngineContext* ctx = FindContext(m, d);
   if (!ctx) return;
@@ -70,19 +60,33 @@ void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& c
   const Params& p = ctx.params;
   const EngineIndex& idx = ctx.idx;
   // balloon, all at r_B: weight m_B g_B (paper +z is down), buoyancy -B, drag A_B
-  Vec3 f_B{0, 0, 0};
-  if (which & kGravityBuoyancy) f_B[2] += p.m_B * p.g_B - p.B;
+  Vec3 f_P{0, 0, 0};
+  if (which & kGravityBuoyancy) f_P[2] += p.m_B * p.g_B - p.B;
   if (which & kBodyAero) {
     // the slide joints' velocities are the paper's x', y', z' (mjcf_builder.h)
     const Vec3 v_B = {d->qvel[idx.dof[0]], d->qvel[idx.dof[1]], d->qvel[idx.dof[2]]};
     const Vec3 A_B = BalloonDrag(p, v_B);
-    for (int i = 0; i < 3; ++i) f_B[i] += A_B[i];
+    for (int i = 0; i < 3; ++i) f_P[i] += A_B[i];
   }
-  ApplyForceP(m, d, f_B, d->xipos + 3 * idx.body_balloon, idx.body_balloon, qfrc);
-  // tether: its weight at its midpoint (its centre of mass)
+  // One wrench on the tether body at its origin r_B, which lies on both tether hinges: there a
+  // force has the same generalized force on the tether body as on the balloon (the hinges' columns
+  // vanish), so the balloon's loads join the tether's weight, which acts at the tether's midpoint:
+  // force m_T g_T at r_B plus its moment (r_T - r_B) x m_T g_T, with r_T - r_B rotated from the
+  // body's local centre of mass (never a difference of positions 35 km from the origin).
+  const int tether = idx.body_tether;
+  mjtNum f_W[3], torque_W[3] = {0, 0, 0};
+  PaperToWorld(f_P.data(), f_W);
   if (which & kGravityBuoyancy) {
-    ApplyForceP(m, d, {0, 0, p.m_T * p.g_T}, d->xipos + 3 * idx.body_tether, idx.body_tether, qfrc);
+    mjtNum w_T[3], r[3];
+    const double w_T_P[3] = {0, 0, p.m_T * p.g_T};
+    PaperToWorld(w_T_P, w_T);
+    mju_rotVecMat(r, m->body_ipos + 3 * tether, d->xmat + 9 * tether);
+    mju_cross(torque_W, r, w_T);
+    mju_addTo3(f_W, w_T);
   }
+  mjtNum point[3];
+  mju_copy3(point, d->xpos + 3 * tether);
+  mj_applyFT(m, d, f_W, torque_W, point, tether, qfrc);
 }
 
 void ApplySailLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,

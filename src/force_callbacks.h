@@ -12,8 +12,9 @@
 //                   weight m_S g_S, the sail side force and the rudder force of that ctrl.
 // The rudder force depends on the control, and in 2.2.2 the passive callback runs before the control
 // callback of the same stage, so the sail's loads are applied once the control is known, in the
-// control callback: every stage then sees the same, current delta. Each body's loads go in as one
-// wrench (one mj_applyFT per body and stage).
+// control callback: every stage then sees the same, current delta. The loads go in as two wrenches
+// per stage (one mj_applyFT each): balloon and tether on the tether body at r_B, the sail's on the
+// sail body at O_S.
 #ifndef STRATOSAT_FORCE_CALLBACKS_H_
 #define STRATOSAT_FORCE_CALLBACKS_H_
 
