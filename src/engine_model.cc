@@ -57,8 +57,8 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
     const std::string key = std::string("joint ") + s.name;
     if (id < 0) {
       throw InputError(source, key, "missing",
-                       std::string(s.type == mjJNT_SLIDE ? "a slide" : "a hinge") + " joint named " +
-                           s.name + " on body " + bodies[s.body]);
+                       std::string(s.type == mjJNT_SLIDE ? "a slide" : "a hinge") +
+                           " joint named " + s.name + " on body " + bodies[s.body]);
     }
     if (id != j) throw InputError(source, key, "out of order (joint #" + std::to_string(id) + ")",
                                   "joint #" + std::to_string(j));

@@ -34,9 +34,9 @@ struct Scenario {
 // Reads and validates a scenario file (and the parameter file it names). Throws InputError.
 Scenario LoadScenario(const std::string& path);
 
-// Same, from TOML text: `name` is the FILE of the messages (and Scenario::path), relative paths in the
-// text (scenario.params, scenario.mjcf) are resolved against base_dir. The parameter file it names is
-// still read from disk. LoadScenario(path) is ParseScenario(text of path, path, folder of path).
+// Same, from TOML text: `name` is the FILE of the messages (and Scenario::path); the relative paths
+// scenario.params and scenario.mjcf are resolved against base_dir. The parameter file it names is
+// still read from disk. LoadScenario(path) = ParseScenario(text of path, path, folder of path).
 Scenario ParseScenario(const std::string& toml_text, const std::string& name,
                        const std::string& base_dir);
 

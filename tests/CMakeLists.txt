@@ -35,3 +35,13 @@ stratosat_test(sail_yaw_reference_test stratosat_control)
 stratosat_test(yaw_control_test stratosat_control)
 stratosat_test(scenario_test stratosat_app)
 stratosat_test(scenario_run_test stratosat_app)
+
+# ---- bad input end to end and fuzzing regressions (issue 5) ----------------------------------
+# cli_test runs the built program in a subprocess
+stratosat_test(cli_test nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE STRATOSAT_CLI="$<TARGET_FILE:stratosat>")
+add_dependencies(cli_test stratosat)
+# every input under fuzz/regressions/ and fuzz/corpus/ through the fuzzer's own function
+stratosat_test(fuzz_regression_test stratosat_app)
+target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/fuzz)
+# ---- end issue 5 -----------------------------------------------------------------------------
