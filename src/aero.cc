@@ -33,8 +33,8 @@ AeroLoads ComputeAero(const Params& p, const Vec3& v_B, const Vec3& v_S, double 
   out.Q_S = 0.5 * p.rho_S * out.V_S * out.V_S;
   out.beta_S = (out.V_S > 0.0) ? WrapAngle(std::atan2(out.b, out.a) - psi) : 0.0;
 
-  // force direction, perpendicular to the airflow: [sin(psi + beta_S), -cos(psi + beta_S), 0], where
-  // psi + beta_S = atan2(b, a) up to a multiple of 2 pi: sin = b / V_S, cos = a / V_S
+  // force direction, perpendicular to the airflow: [sin(psi + beta_S), -cos(psi + beta_S), 0],
+  // where psi + beta_S = atan2(b, a) up to a multiple of 2 pi: sin = b / V_S, cos = a / V_S
   const double s = out.V_S > 0.0 ? out.b / out.V_S : std::sin(psi);
   const double c = out.V_S > 0.0 ? out.a / out.V_S : std::cos(psi);
 

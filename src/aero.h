@@ -6,9 +6,9 @@
 //                 V_S = |(a, b)|,  Q_S = 1/2 rho_S V_S^2,  beta_S = atan2(b, a) - psi
 //                 A_S = Q_S S_S C_SC beta_S [sin(psi + beta_S), -cos(psi + beta_S), 0]
 //   rudder        A_R = Q_S S_R C_RC (delta + beta_S) [sin(psi + beta_S), -cos(psi + beta_S), 0]
-// Application points: balloon drag at r_B; sail force at r_S + R_z(psi) [x_OA, 0, z_OA]; rudder force
-// at r_S + R_z(psi) [x_OR, 0, z_OR]. Only horizontal forces (Assumption 5); the airflow angle is taken
-// at O_S, so there is no aerodynamic yaw damping.
+// Application points: balloon drag at r_B; sail force at r_S + R_z(psi) [x_OA, 0, z_OA]; rudder
+// force at r_S + R_z(psi) [x_OR, 0, z_OR]. Only horizontal forces (Assumption 5); the airflow angle
+// is taken at O_S, so there is no aerodynamic yaw damping.
 #ifndef STRATOSAT_AERO_H_
 #define STRATOSAT_AERO_H_
 
@@ -25,9 +25,9 @@ struct AeroLoads {
   double Q_S = 0;     // sail dynamic pressure [Pa]
   double beta_S = 0;  // angle from the sail axis x_S to its airflow [rad], wrapped to [-pi, pi)
   // forces, paper frame [N]
-  Vec3 A_B{};  // balloon drag, at r_B
-  Vec3 A_S{};  // sail side force, at the sail's aerodynamic centre
-  Vec3 A_R{};  // rudder force (includes the factor delta + beta_S), at the rudder's centre
+  Vec3 A_B{};       // balloon drag, at r_B
+  Vec3 A_S{};       // sail side force, at the sail's aerodynamic centre
+  Vec3 A_R{};       // rudder force (includes the factor delta + beta_S), at the rudder's centre
   double A_R1 = 0;  // rudder force per unit (delta + beta_S), x [N/rad], as the paper's A_R1
   double A_R2 = 0;  // rudder force per unit (delta + beta_S), y [N/rad], as the paper's A_R2
 };
@@ -39,8 +39,8 @@ AeroLoads ComputeAero(const Params& p, const Vec3& v_B, const Vec3& v_S, double 
 // the balloon drag A_B alone (the first part of ComputeAero) [N]
 Vec3 BalloonDrag(const Params& p, const Vec3& v_B);
 
-// R_z(psi) r for a sail-frame offset r = [x, 0, z]: the offset of a point of the sail from O_S in the
-// paper frame (psi > 0 turns x_S from east toward south).
+// R_z(psi) r for a sail-frame offset r = [x, 0, z]: the offset of a point of the sail from O_S in
+// the paper frame (psi > 0 turns x_S from east toward south).
 Vec3 SailOffset(double psi, double x, double z);
 
 }  // namespace stratosat

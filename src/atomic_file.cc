@@ -1,9 +1,10 @@
 #include "atomic_file.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
-#include <unistd.h>
 
 #include "input_error.h"
 
@@ -14,7 +15,8 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   tmp_ = (p.parent_path() / ("." + p.filename().string() + ".tmp." + std::to_string(getpid())))
              .string();
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw InputError(path, "", "cannot write output file (folder missing or not writable)");
+  if (!out_)
+    throw InputError(path, "", "cannot write output file (folder missing or not writable)");
   out_.precision(17);
 }
 

@@ -1,6 +1,6 @@
-// An output file that appears only when complete: written to a temporary file in the same folder and
-// renamed over the target by Commit(). Destroyed without Commit(), it leaves nothing behind, so an
-// interrupted or failed run never leaves a half-written file under the final name.
+// An output file that appears only when complete: written to a temporary file in the same folder
+// and renamed over the target by Commit(). Destroyed without Commit(), it leaves nothing behind, so
+// an interrupted or failed run never leaves a half-written file under the final name.
 #ifndef STRATOSAT_ATOMIC_FILE_H_
 #define STRATOSAT_ATOMIC_FILE_H_
 

@@ -44,7 +44,8 @@ TetherReference BalloonTracking(const Params& p, const ControllerConfig& c, cons
   if (c.feedforward == ControllerConfig::Feedforward::kDesignModel) {
     const double D = M * M * r.delta1 * r.delta1 + W * W;
     r.beta_d_dot = M * W * r.delta3 / D;
-    r.beta_d_ddot = M * W * r.delta4 / D - 2 * M * M * M * W * r.delta1 * r.delta3 * r.delta3 / (D * D);
+    r.beta_d_ddot =
+        M * W * r.delta4 / D - 2 * M * M * M * W * r.delta1 * r.delta3 * r.delta3 / (D * D);
   }
   return r;
 }

@@ -24,8 +24,7 @@ nlohmann::json ValidationFigures(const std::string& params_path) {
   const TrajectoryErrors ol = CompareOpenLoop(p, TiltedStart(), 0.01, 2000.0, 0.1);
   const PendulumResult pend = PendulumPeriod(p, 1e-4, 2000.0, 0.1);
   const ConservationResult cons = Conservation(p, 2000.0, 0.1);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j;
   j["params"] = params_path;
   j["mass_matrix_max_rel_err"] = wide.mass_matrix;
@@ -70,7 +69,8 @@ int RunScenarioCommand(const RunOptions& o) {
   out.progress = o.progress;
   const RunResult r = RunScenario(sc, o.engine, out);
   std::cout << r.summary.dump(2) << std::endl;
-  std::cerr << "wrote " << out.out_dir << "/timeseries.csv and " << out.out_dir << "/summary.json\n";
+  std::cerr << "wrote " << out.out_dir << "/timeseries.csv and " << out.out_dir
+            << "/summary.json\n";
   if (r.completed) return 0;
   std::cerr << "error: " << r.summary.value("error", std::string("run did not complete")) << "\n";
   return r.summary["status"] == "interrupted" ? 4 : 3;

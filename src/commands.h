@@ -26,10 +26,10 @@ int RunScenarioCommand(const RunOptions& o);
 
 struct RenderCommandOptions {
   std::string scenario;
-  std::string out;           // empty: out/<scenario name>/video.mp4
+  std::string out;  // empty: out/<scenario name>/video.mp4
   std::string size = "1280x720";
-  double fps = 30;           // [1/s]
-  double speed = 0;          // simulated seconds per video second; 0: duration / 40 s
+  double fps = 30;   // [1/s]
+  double speed = 0;  // simulated seconds per video second; 0: duration / 40 s
   bool progress = true;
 };
 // renders the scenario's MuJoCo run to an MP4; exit code 0, 3 diverged, 4 interrupted

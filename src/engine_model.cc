@@ -12,9 +12,9 @@ namespace {
 
 struct JointSpec {
   const char* name;
-  int type;      // mjtJoint
-  Vec3 axis_P;   // expected axis, paper frame (converted to MuJoCo's world frame via frames.h)
-  int body;      // 0 balloon, 1 tether, 2 sail_gimbal, 3 sail
+  int type;     // mjtJoint
+  Vec3 axis_P;  // expected axis, paper frame (converted to MuJoCo's world frame via frames.h)
+  int body;     // 0 balloon, 1 tether, 2 sail_gimbal, 3 sail
 };
 
 }  // namespace
@@ -46,8 +46,8 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
   };
   if (m->njnt != 8 || m->nq != 8 || m->nv != 8) {
     throw InputError(source, "joints",
-                     "model has " + std::to_string(m->njnt) + " joints, nq=" + std::to_string(m->nq) +
-                         ", nv=" + std::to_string(m->nv),
+                     "model has " + std::to_string(m->njnt) +
+                         " joints, nq=" + std::to_string(m->nq) + ", nv=" + std::to_string(m->nv),
                      "exactly the 8 joints balloon_x, balloon_y, balloon_z, tether_alpha, "
                      "tether_beta, sail_level_beta, sail_level_alpha, sail_yaw");
   }
@@ -60,8 +60,9 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
                        std::string(s.type == mjJNT_SLIDE ? "a slide" : "a hinge") +
                            " joint named " + s.name + " on body " + bodies[s.body]);
     }
-    if (id != j) throw InputError(source, key, "out of order (joint #" + std::to_string(id) + ")",
-                                  "joint #" + std::to_string(j));
+    if (id != j)
+      throw InputError(source, key, "out of order (joint #" + std::to_string(id) + ")",
+                       "joint #" + std::to_string(j));
     if (m->jnt_type[id] != s.type) {
       throw InputError(source, key, "wrong type", s.type == mjJNT_SLIDE ? "slide" : "hinge");
     }
@@ -93,7 +94,8 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
     if (identity && ((j1 == 5 && j2 == 4) || (j1 == 6 && j2 == 3))) ++found;
   }
   if (found != 2) {
-    throw InputError(source, "equality", "the sail's level hinges are not tied to the tether angles",
+    throw InputError(source, "equality",
+                     "the sail's level hinges are not tied to the tether angles",
                      "joint equalities sail_level_beta = tether_beta, sail_level_alpha = "
                      "tether_alpha (polycoef 0 1 0 0 0)");
   }

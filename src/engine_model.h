@@ -1,11 +1,13 @@
 // The map between MuJoCo's coordinates and the paper's q = [x, y, z, alpha, beta, psi].
 //
-// The MJCF (mjcf_builder.h) has bodies balloon > tether > sail_gimbal > sail and nq = nv = 8: balloon_x, balloon_y, balloon_z, tether_alpha, tether_beta,
-// sail_level_beta, sail_level_alpha, sail_yaw. The slide axes are the paper's unit vectors, so qpos of
-// the balloon IS the paper's x, y, z (no sign flips here; frames.h did them when the MJCF was built).
-// With the two level hinges tied to beta and alpha, the 8 MuJoCo velocities are v8 = G v6 with the
-// constant 8x6 matrix G (rows: x, y, z, alpha, beta, beta, alpha, psi). Hence, in paper coordinates,
-//   H = G^T M8 G,   n = G^T qfrc_bias,   Q = G^T qfrc_applied_total,   q'' = qacc[x, y, z, a, b, psi].
+// The MJCF (mjcf_builder.h) has bodies balloon > tether > sail_gimbal > sail and nq = nv = 8:
+// balloon_x, balloon_y, balloon_z, tether_alpha, tether_beta, sail_level_beta, sail_level_alpha,
+// sail_yaw. The slide axes are the paper's unit vectors, so qpos of the balloon IS the paper's x,
+// y, z (no sign flips here; frames.h did them when the MJCF was built). With the two level hinges
+// tied to beta and alpha, the 8 MuJoCo velocities are v8 = G v6 with the constant 8x6 matrix G
+// (rows: x, y, z, alpha, beta, beta, alpha, psi). Hence, in paper coordinates,
+//   H = G^T M8 G,   n = G^T qfrc_bias,   Q = G^T qfrc_applied_total,   q'' = qacc[x, y, z, a, b,
+//   psi].
 #ifndef STRATOSAT_ENGINE_MODEL_H_
 #define STRATOSAT_ENGINE_MODEL_H_
 
@@ -26,9 +28,9 @@ struct EngineIndex {
   int paper_dof[6] = {};
 };
 
-// Checks that m has exactly the joints, bodies, actuator and userdata slot this code expects (names,
-// types, axes, parent bodies, equality constraints); throws InputError naming `source` and the
-// offending element otherwise.
+// Checks that m has exactly the joints, bodies, actuator and userdata slot this code expects
+// (names, types, axes, parent bodies, equality constraints); throws InputError naming `source` and
+// the offending element otherwise.
 EngineIndex ResolveModel(const mjModel* m, const std::string& source);
 
 using Mat86 = Eigen::Matrix<double, 8, 6>;

@@ -60,7 +60,8 @@ EngineSim::~EngineSim() {
 
 void EngineSim::SetState(const State& s, double t) {
   const Eigen::Matrix<double, 8, 1> v8 = G_ * s.qd;
-  const Eigen::Matrix<double, 8, 1> q8 = G_ * s.q;  // G also maps positions: the constraints are linear
+  const Eigen::Matrix<double, 8, 1> q8 =
+      G_ * s.q;  // G also maps positions: the constraints are linear
   for (int j = 0; j < 8; ++j) {
     d_->qpos[ctx_.idx.qpos[j]] = q8[ctx_.idx.dof[j]];
     d_->qvel[ctx_.idx.dof[j]] = v8[ctx_.idx.dof[j]];
@@ -86,7 +87,8 @@ void EngineSim::SetDelta(double delta) {
 double EngineSim::Delta() const { return RudderDeflection(m_, d_, ctx_); }
 
 void EngineSim::Step() {
-  // time as t0 + k dt (not a running sum), so the controller sees the same times as the analytic run
+  // time as t0 + k dt (not a running sum), so the controller sees the same times as the analytic
+  // run
   d_->time = t0_ + static_cast<double>(ctx_.steps) * m_->opt.timestep;
   ctx_.control_due = (ctx_.steps % ctx_.control_every) == 0;
   mj_step(m_, d_);

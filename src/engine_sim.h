@@ -1,7 +1,9 @@
-// A MuJoCo simulation of the stratospheric satellite: owns mjModel, mjData and the callbacks' context.
+// A MuJoCo simulation of the stratospheric satellite: owns mjModel, mjData and the callbacks'
+// context.
 //
-// All inputs and outputs are in the paper's coordinates (state.h); the map to MuJoCo's 8 coordinates is
-// engine_model.h's. Several EngineSim objects can live and step at once, in different threads.
+// All inputs and outputs are in the paper's coordinates (state.h); the map to MuJoCo's 8
+// coordinates is engine_model.h's. Several EngineSim objects can live and step at once, in
+// different threads.
 #ifndef STRATOSAT_ENGINE_SIM_H_
 #define STRATOSAT_ENGINE_SIM_H_
 
@@ -21,8 +23,8 @@ namespace stratosat {
 
 class EngineSim {
  public:
-  // Builds the MJCF from p, or loads the MJCF file mjcf_path when it is not empty (then checks that it
-  // has the expected structure). timestep [s] overrides the model's. Throws InputError.
+  // Builds the MJCF from p, or loads the MJCF file mjcf_path when it is not empty (then checks that
+  // it has the expected structure). timestep [s] overrides the model's. Throws InputError.
   EngineSim(const Params& p, double timestep, const std::string& mjcf_path = "");
   ~EngineSim();
   EngineSim(const EngineSim&) = delete;
@@ -43,13 +45,13 @@ class EngineSim {
   void Step();
 
   // analysis at the current state in paper coordinates (each runs mj_forward first)
-  Mat6 MassMatrix();          // H = G^T M8 G from mj_fullM
-  Vec6 Bias();                // n = G^T (qfrc_bias - gravity - buoyancy)
-  Vec6 GeneralizedForce();    // Q = G^T (balloon drag + sail + rudder at Delta())
-  Vec6 Acceleration();        // qacc of the paper's coordinates (constraint forces included)
-  double KineticEnergy();     // 1/2 v8^T M8 v8 [J]
-  double PotentialEnergy();   // gravity and buoyancy, from the bodies' centres of mass [J]
-  AeroLoads Aero();           // aerodynamic loads at the current state and Delta()
+  Mat6 MassMatrix();         // H = G^T M8 G from mj_fullM
+  Vec6 Bias();               // n = G^T (qfrc_bias - gravity - buoyancy)
+  Vec6 GeneralizedForce();   // Q = G^T (balloon drag + sail + rudder at Delta())
+  Vec6 Acceleration();       // qacc of the paper's coordinates (constraint forces included)
+  double KineticEnergy();    // 1/2 v8^T M8 v8 [J]
+  double PotentialEnergy();  // gravity and buoyancy, from the bodies' centres of mass [J]
+  AeroLoads Aero();          // aerodynamic loads at the current state and Delta()
   double ConstraintViolation() const;  // max |level hinge - tether angle| [rad]
 
   const mjModel* model() const { return m_; }

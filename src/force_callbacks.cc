@@ -55,8 +55,8 @@ double RudderDeflection(const mjModel* m, const mjData* d, const EngineContext& 
   return mju_clip(d->ctrl[a], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
 }
 
-void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& ctx,
-                             unsigned which, mjtNum* qfrc) {
+void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,
+                             mjtNum* qfrc) {
   const Params& p = ctx.params;
   const EngineIndex& idx = ctx.idx;
   // balloon, all at r_B: weight m_B g_B (paper +z is down), buoyancy -B, drag A_B
@@ -145,7 +145,9 @@ State ReadState(const mjData* d, const EngineContext& ctx) {
   return s;
 }
 
-void AttachContext(mjData* d, EngineContext* ctx) { std::memcpy(&d->userdata[0], &ctx, sizeof ctx); }
+void AttachContext(mjData* d, EngineContext* ctx) {
+  std::memcpy(&d->userdata[0], &ctx, sizeof ctx);
+}
 
 EngineContext* FindContext(const mjModel* m, const mjData* d) {
   if (m->nuserdata < 1) return nullptr;

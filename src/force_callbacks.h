@@ -1,20 +1,21 @@
 // Loads of the stratospheric satellite injected into MuJoCo, and the thin global callbacks.
 //
-// MuJoCo 2.2.2 calls, at every RK4 stage, mjcb_passive (inside mj_fwdVelocity) and then mjcb_control
-// (before mj_fwdActuation). Both are process-wide function pointers without a context argument, so
-// each mjData carries a pointer to its own EngineContext in d->userdata[0] (the MJCF reserves the
-// slot): several simulations run side by side, in threads, without any registry.
+// MuJoCo 2.2.2 calls, at every RK4 stage, mjcb_passive (inside mj_fwdVelocity) and then
+// mjcb_control (before mj_fwdActuation). Both are process-wide function pointers without a context
+// argument, so each mjData carries a pointer to its own EngineContext in d->userdata[0] (the MJCF
+// reserves the slot): several simulations run side by side, in threads, without any registry.
 //
-//   mjcb_passive -> ApplyBalloonTetherLoads: the balloon's weight m_B g_B, buoyancy and drag, and the
+//   mjcb_passive -> ApplyBalloonTetherLoads: the balloon's weight m_B g_B, buoyancy and drag, and
+//   the
 //                   tether's weight m_T g_T (world gravity is off), into qfrc_passive.
 //   mjcb_control -> on the first stage of a control period, the context's RudderPolicy sets ctrl
 //                   (held over the stages); then ApplySailLoads adds the sail body's loads: its
 //                   weight m_S g_S, the sail side force and the rudder force of that ctrl.
-// The rudder force depends on the control, and in 2.2.2 the passive callback runs before the control
-// callback of the same stage, so the sail's loads are applied once the control is known, in the
-// control callback: every stage then sees the same, current delta. The loads go in as two wrenches
-// per stage (one mj_applyFT each): balloon and tether on the tether body at r_B, the sail's on the
-// sail body at O_S.
+// The rudder force depends on the control, and in 2.2.2 the passive callback runs before the
+// control callback of the same stage, so the sail's loads are applied once the control is known, in
+// the control callback: every stage then sees the same, current delta. The loads go in as two
+// wrenches per stage (one mj_applyFT each): balloon and tether on the tether body at r_B, the
+// sail's on the sail body at O_S.
 #ifndef STRATOSAT_FORCE_CALLBACKS_H_
 #define STRATOSAT_FORCE_CALLBACKS_H_
 
@@ -42,8 +43,8 @@ struct EngineContext {
 // how the air meets the balloon and the sail, read from MuJoCo's kinematics (needs
 // mj_kinematics, mj_comPos and mj_comVel of the current state)
 struct EngineKinematics {
-  Vec3 v_B_P{};  // balloon velocity, paper frame [m/s]
-  Vec3 v_S_P{};  // velocity of the sail point O_S, paper frame [m/s]
+  Vec3 v_B_P{};    // balloon velocity, paper frame [m/s]
+  Vec3 v_S_P{};    // velocity of the sail point O_S, paper frame [m/s]
   double psi = 0;  // sail yaw from the sail body's orientation [rad]
 };
 EngineKinematics ReadKinematics(const mjModel* m, const mjData* d, const EngineContext& ctx);

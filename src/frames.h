@@ -6,8 +6,8 @@
 // proper rotation, R_WP = R_PW). Every conversion between the two goes through the functions below;
 // no other file flips a sign of y or z.
 //
-// The paper prints the initial state as z(0) = 35000 m. With z down and O_e on the ground that is an
-// altitude, so this project's z_P of the balloon at 35 km is -35000 m (altitude h = -z_P = z_W).
+// The paper prints the initial state as z(0) = 35000 m. With z down and O_e on the ground that is
+// an altitude, so this project's z_P of the balloon at 35 km is -35000 m (altitude h = -z_P = z_W).
 #ifndef STRATOSAT_FRAMES_H_
 #define STRATOSAT_FRAMES_H_
 

@@ -1,7 +1,7 @@
 // Errors caused by the user's input (files, keys, values, command line).
 //
-// Every message has the form "FILE: KEY: what is wrong (accepted: ...)" so a user can find and fix the
-// offending value without reading the code. The CLI maps InputError to exit code 2.
+// Every message has the form "FILE: KEY: what is wrong (accepted: ...)" so a user can find and fix
+// the offending value without reading the code. The CLI maps InputError to exit code 2.
 #ifndef STRATOSAT_INPUT_ERROR_H_
 #define STRATOSAT_INPUT_ERROR_H_
 

@@ -3,9 +3,9 @@
 // Generalized coordinates (paper frame: x east, y south, z down):
 //   q = [x, y, z, alpha, beta, psi]
 // x, y, z: balloon tether point r_B [m]; alpha, beta: tether angles [rad], tether unit vector
-// e = (-sin(alpha) cos(beta), sin(beta), cos(alpha) cos(beta)); psi: sail yaw about the vertical [rad].
-// Equations of motion H(q) q'' + n(q, q') = Q(q, q', delta), derived by us (see lagrange_model.cc) and
-// checked against PAPER_ERRATA.md, "Corrected equations of motion".
+// e = (-sin(alpha) cos(beta), sin(beta), cos(alpha) cos(beta)); psi: sail yaw about the vertical
+// [rad]. Equations of motion H(q) q'' + n(q, q') = Q(q, q', delta), derived by us (see
+// lagrange_model.cc) and checked against PAPER_ERRATA.md, "Corrected equations of motion".
 #ifndef STRATOSAT_LAGRANGE_MODEL_H_
 #define STRATOSAT_LAGRANGE_MODEL_H_
 
@@ -35,11 +35,13 @@ class LagrangeModel {
   // potential energy V(q) of gravity and buoyancy [J] (buoyancy (0, 0, -B) at r_B)
   double PotentialEnergy(const Vec6& q) const;
   // Lagrangian L = T - V [J]
-  double Lagrangian(const Vec6& q, const Vec6& qd) const { return KineticEnergy(q, qd) - PotentialEnergy(q); }
+  double Lagrangian(const Vec6& q, const Vec6& qd) const {
+    return KineticEnergy(q, qd) - PotentialEnergy(q);
+  }
 
   // kinematics, paper frame
-  Vec3 TetherDirection(const Vec6& q) const;              // e
-  Vec3 SailPoint(const Vec6& q) const;                    // r_S = r_B + l e
+  Vec3 TetherDirection(const Vec6& q) const;                    // e
+  Vec3 SailPoint(const Vec6& q) const;                          // r_S = r_B + l e
   Vec3 SailPointVelocity(const Vec6& q, const Vec6& qd) const;  // r_S'
   // aerodynamic loads at this state (ComputeAero with r_B' and r_S')
   AeroLoads Aero(const Vec6& q, const Vec6& qd, double delta) const;

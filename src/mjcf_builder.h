@@ -11,14 +11,14 @@
 //                 hinge sail_yaw                     (qpos = paper psi, about the world vertical)
 // MuJoCo has nq = nv = 8; the paper's q = [x, y, z, alpha, beta, psi] is qpos[0, 1, 2, 3, 4, 7].
 //
-// Why this tree (option (i) of the foundation issue): a yaw hinge about the tether's own axis is not
-// the paper's sail (it couples psi with alpha by -J_z sin(beta)). Two exact trees exist: this one,
-// and a decoupled yaw body away from the tether. We keep the sail body where the sail is, so the
-// model opened on its own in MuJoCo's viewer shows balloon, tether and sail connected as the real
-// system is, and the rendered sail is the simulated sail; the price is two constrained DOFs.
+// Why this tree (option (i) of the foundation issue): a yaw hinge about the tether's own axis is
+// not the paper's sail (it couples psi with alpha by -J_z sin(beta)). Two exact trees exist: this
+// one, and a decoupled yaw body away from the tether. We keep the sail body where the sail is, so
+// the model opened on its own in MuJoCo's viewer shows balloon, tether and sail connected as the
+// real system is, and the rendered sail is the simulated sail; the price is two constrained DOFs.
 //
-// Gravity is off in the model (per-body gravity g_B, g_T, g_S is applied by force_callbacks), contacts
-// are off, and no geom carries mass: every inertia is an explicit <inertial>.
+// Gravity is off in the model (per-body gravity g_B, g_T, g_S is applied by force_callbacks),
+// contacts are off, and no geom carries mass: every inertia is an explicit <inertial>.
 #ifndef STRATOSAT_MJCF_BUILDER_H_
 #define STRATOSAT_MJCF_BUILDER_H_
 

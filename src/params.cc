@@ -1,7 +1,7 @@
 // Parameter file loader: TOML -> validated Params.
 //
-// The file has sections [balloon], [tether], [sail], [rudder], [wind]; every key listed in Specs() is
-// required, no other key is accepted, every value must be a finite number inside its range.
+// The file has sections [balloon], [tether], [sail], [rudder], [wind]; every key listed in Specs()
+// is required, no other key is accepted, every value must be a finite number inside its range.
 #include "params.h"
 
 #include <map>
@@ -68,7 +68,8 @@ Params FromInput(const TomlInput& in) {
   in.RejectUnknown(layout);
 
   Params p;
-  for (const Spec& s : Specs()) p.*(s.field) = in.Number(s.section, s.key, s.lo, s.lo_open, s.hi, s.unit);
+  for (const Spec& s : Specs())
+    p.*(s.field) = in.Number(s.section, s.key, s.lo, s.lo_open, s.hi, s.unit);
 
   // buoyancy: "balance" (Assumption 2, exact balance) or a number of newtons
   const std::string b_accepted = "\"balance\" or a number 0 < B <= 1e8 N";

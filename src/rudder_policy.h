@@ -1,8 +1,8 @@
 // What sets the rudder deflection delta of a simulation: a constant (open loop) or a controller.
 //
-// The engine calls Update once per control period, at the start of a step, with the state measured at
-// that instant; the returned delta is held over the step's RK4 stages. Any memory a controller needs
-// lives in the policy object, never in the MuJoCo callbacks.
+// The engine calls Update once per control period, at the start of a step, with the state measured
+// at that instant; the returned delta is held over the step's RK4 stages. Any memory a controller
+// needs lives in the policy object, never in the MuJoCo callbacks.
 #ifndef STRATOSAT_RUDDER_POLICY_H_
 #define STRATOSAT_RUDDER_POLICY_H_
 

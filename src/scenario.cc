@@ -20,12 +20,13 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
   const std::string& path = in.name();
   in.RejectUnknown({
       {"scenario", {"name", "params", "mjcf", "description"}},
-      {"initial", {"x", "y", "z", "alpha", "beta", "psi", "xd", "yd", "zd", "alphad", "betad", "psid"}},
+      {"initial",
+       {"x", "y", "z", "alpha", "beta", "psi", "xd", "yd", "zd", "alphad", "betad", "psid"}},
       {"trajectory", {"kind", "P_A", "P_B", "t_s"}},
       {"simulation", {"duration", "dt", "integrator", "engine"}},
       {"controller",
-       {"kind", "delta", "tether_relation", "feedforward", "sail_force_model", "k_d1", "k_p1", "k_d2", "k_p2", "k_d3",
-        "k_p3"}},
+       {"kind", "delta", "tether_relation", "feedforward", "sail_force_model", "k_d1", "k_p1",
+        "k_d2", "k_p2", "k_d3", "k_p3"}},
       {"output", {"sample_interval"}},
   });
   Scenario s;
@@ -58,7 +59,9 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
     s.initial.qd[i] = in.Number("initial", qd_keys[i], -qd_max[i], false, qd_max[i], qd_unit[i]);
   }
   // the sail must hang above the ground
-  if (-(s.initial.q[kZ]) - s.params.l * std::cos(s.initial.q[kAlpha]) * std::cos(s.initial.q[kBeta]) <= 0) {
+  if (-(s.initial.q[kZ]) -
+          s.params.l * std::cos(s.initial.q[kAlpha]) * std::cos(s.initial.q[kBeta]) <=
+      0) {
     throw InputError(path, "initial.z", "the sail would be below the ground",
                      "altitude -z > l cos(alpha) cos(beta)");
   }

@@ -14,15 +14,15 @@
 namespace stratosat {
 
 struct Scenario {
-  std::string path;         // the scenario file
+  std::string path;  // the scenario file
   std::string name;
   std::string params_path;  // resolved relative to the scenario file
   std::string mjcf_path;    // empty: generate the MJCF from the parameters
   Params params;
   State initial;
   Trajectory trajectory;
-  double duration = 0;      // [s]
-  double dt = 0;            // [s]
+  double duration = 0;             // [s]
+  double dt = 0;                   // [s]
   std::string integrator = "RK4";  // "RK4" or "Euler"
   std::string engine = "mujoco";   // "mujoco" or "analytic"
   bool open_loop = false;

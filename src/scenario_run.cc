@@ -1,12 +1,13 @@
 #include "scenario_run.h"
 
+#include <unistd.h>
+
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "atomic_file.h"
 #include "input_error.h"
@@ -22,16 +23,16 @@ void OnSignal(int) { g_interrupt = 1; }
 
 // physical bounds of the model: beyond them the paper's assumptions (a taut tether hanging below
 // the balloon, the sail in the stratosphere) no longer hold and the run is stopped
-constexpr double kMaxTetherAngle = 1.2;    // [rad] |alpha|, |beta|
-constexpr double kMaxAltitude = 60000.0;   // [m] balloon
-constexpr double kMaxYawRate = 50.0;       // [rad/s] sail spinning
+constexpr double kMaxTetherAngle = 1.2;   // [rad] |alpha|, |beta|
+constexpr double kMaxAltitude = 60000.0;  // [m] balloon
+constexpr double kMaxYawRate = 50.0;      // [rad/s] sail spinning
 
 // one CSV row; every number in its shortest form that reads back to the same double
 void WriteRow(std::ostream& out, const Sample& s) {
-  const double v[25] = {s.t,        s.s.q[0],    s.s.q[1],    s.s.q[2],    s.s.q[3],
-                        s.s.q[4],   s.s.q[5],    s.s.qd[0],   s.s.qd[1],   s.s.qd[2],
-                        s.s.qd[3],  s.s.qd[4],   s.s.qd[5],   s.delta,     s.y_d,
-                        s.beta_d,   s.psi_d,     s.aero.beta_S, s.aero.V_S, s.aero.A_B[0],
+  const double v[25] = {s.t,           s.s.q[0],      s.s.q[1],      s.s.q[2],      s.s.q[3],
+                        s.s.q[4],      s.s.q[5],      s.s.qd[0],     s.s.qd[1],     s.s.qd[2],
+                        s.s.qd[3],     s.s.qd[4],     s.s.qd[5],     s.delta,       s.y_d,
+                        s.beta_d,      s.psi_d,       s.aero.beta_S, s.aero.V_S,    s.aero.A_B[0],
                         s.aero.A_B[1], s.aero.A_S[0], s.aero.A_S[1], s.aero.A_R[0], s.aero.A_R[1]};
   char buf[25 * 32];
   char* p = buf;
@@ -75,7 +76,8 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
                      "mujoco, analytic");
   }
   if (engine_ == "analytic" && sc_.integrator != "RK4") {
-    throw InputError(sc_.path, "simulation.integrator", "the analytic model integrates with RK4 only",
+    throw InputError(sc_.path, "simulation.integrator",
+                     "the analytic model integrates with RK4 only",
                      "RK4 with engine = \"analytic\"");
   }
   if (sc_.open_loop) {

@@ -1,5 +1,6 @@
-// Running a scenario: the engine (MuJoCo or the analytic model) with its rudder policy, step by step,
-// the samples written to timeseries.csv, the metrics of summary.json, and divergence detection.
+// Running a scenario: the engine (MuJoCo or the analytic model) with its rudder policy, step by
+// step, the samples written to timeseries.csv, the metrics of summary.json, and divergence
+// detection.
 #ifndef STRATOSAT_SCENARIO_RUN_H_
 #define STRATOSAT_SCENARIO_RUN_H_
 
@@ -28,9 +29,9 @@ class DivergenceError : public std::runtime_error {
 struct Sample {
   double t = 0;
   State s;
-  double delta = 0;                       // rudder deflection applied from t on [rad]
+  double delta = 0;                             // rudder deflection applied from t on [rad]
   double y_d = NAN, beta_d = NAN, psi_d = NAN;  // references (NaN in open loop)
-  AeroLoads aero;                         // at (s, delta)
+  AeroLoads aero;                               // at (s, delta)
 };
 
 class ScenarioRun {

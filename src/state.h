@@ -2,8 +2,8 @@
 //
 // q = [x, y, z, alpha, beta, psi] (paper frame: x east, y south, z down; O_e on the ground):
 // x, y, z: balloon tether point r_B [m]; alpha, beta: tether angles [rad], tether unit vector
-// e = (-sin(alpha) cos(beta), sin(beta), cos(alpha) cos(beta)); psi: sail yaw about the vertical [rad],
-// positive from east toward south.
+// e = (-sin(alpha) cos(beta), sin(beta), cos(alpha) cos(beta)); psi: sail yaw about the vertical
+// [rad], positive from east toward south.
 #ifndef STRATOSAT_STATE_H_
 #define STRATOSAT_STATE_H_
 

@@ -28,8 +28,8 @@ SailForceDemand TetherControl(const LagrangeModel& model, const ControllerConfig
   const Vec5 Hinv_N1 = ldlt.solve(N1);
   const Vec5 Hinv_b1 = ldlt.solve(b1);
   SailForceDemand out;
-  out.delta2 = ref.beta_d_ddot + c.k_d2 * (ref.beta_d_dot - qd[kBeta]) +
-               c.k_p2 * (ref.beta_d - q[kBeta]);
+  out.delta2 =
+      ref.beta_d_ddot + c.k_d2 * (ref.beta_d_dot - qd[kBeta]) + c.k_p2 * (ref.beta_d - q[kBeta]);
   out.A_S_d = (Hinv_N1[kBeta] + out.delta2) / Hinv_b1[kBeta];
   out.q1dd = Hinv_b1 * out.A_S_d - Hinv_N1;
   return out;

@@ -21,14 +21,22 @@ std::string Num(double x) {
 
 std::string TypeName(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "not a number";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "not a number";
   }
 }
 
@@ -93,7 +101,8 @@ void TomlInput::RejectUnknown(const std::map<std::string, std::vector<std::strin
       const std::string k(key.str());
       bool known = false;
       for (const auto& allowed : it->second) known = known || allowed == k;
-      if (!known) throw InputError(name_, sec + "." + k + Line(node), "unknown key", Join(it->second));
+      if (!known)
+        throw InputError(name_, sec + "." + k + Line(node), "unknown key", Join(it->second));
     }
   }
 }
@@ -129,7 +138,8 @@ double TomlInput::Number(const std::string& section, const std::string& key, dou
   if (!n) throw InputError(name_, full, "missing required key", accepted);
   const double v = NumberFrom(*n, full, accepted);
   const bool lo_ok = lo_open ? v > lo : v >= lo;
-  if (!lo_ok || v > hi) throw InputError(name_, full + Line(*n), "out of range: " + Num(v), accepted);
+  if (!lo_ok || v > hi)
+    throw InputError(name_, full + Line(*n), "out of range: " + Num(v), accepted);
   return v;
 }
 

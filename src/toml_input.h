@@ -4,12 +4,12 @@
 #ifndef STRATOSAT_TOML_INPUT_H_
 #define STRATOSAT_TOML_INPUT_H_
 
+#include <toml++/toml.h>
+
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 namespace stratosat {
 

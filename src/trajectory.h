@@ -1,4 +1,5 @@
-// Desired balloon trajectory y_d(t) in the paper frame (y south) and its derivatives up to the fourth.
+// Desired balloon trajectory y_d(t) in the paper frame (y south) and its derivatives up to the
+// fourth.
 //
 // Xu & Huo (2014), Sec. 4: a maneuver from P_A to P_B in t_s seconds,
 //   y_d(t) = (P_B - P_A)/2 tanh(10 t / t_s - 5) + (P_A + P_B)/2                         (eq. (21))

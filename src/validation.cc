@@ -18,8 +18,8 @@ double MassMatrixRelErr(const Mat6& engine, const Mat6& analytic) {
   double e = 0;
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
-      e = std::max(e, std::fabs(engine(i, j) - analytic(i, j)) /
-                          std::sqrt(analytic(i, i) * analytic(j, j)));
+      e = std::max(
+          e, std::fabs(engine(i, j) - analytic(i, j)) / std::sqrt(analytic(i, i) * analytic(j, j)));
   return e;
 }
 
@@ -49,9 +49,11 @@ PointwiseErrors ComparePointwise(const Params& p, int n_states, double max_angle
     const Mat6 H = model.MassMatrix(s.q);
     e.mass_matrix = std::max(e.mass_matrix, MassMatrixRelErr(sim.MassMatrix(), H));
     e.bias = std::max(e.bias, ForceRelErr(sim.Bias(), model.Bias(s.q, s.qd), H));
-    e.generalized_force = std::max(
-        e.generalized_force, ForceRelErr(sim.GeneralizedForce(), model.GeneralizedForce(s.q, s.qd, delta), H));
-    e.qacc = std::max(e.qacc, AccelRelErr(sim.Acceleration(), model.Acceleration(s.q, s.qd, delta), H));
+    e.generalized_force =
+        std::max(e.generalized_force,
+                 ForceRelErr(sim.GeneralizedForce(), model.GeneralizedForce(s.q, s.qd, delta), H));
+    e.qacc =
+        std::max(e.qacc, AccelRelErr(sim.Acceleration(), model.Acceleration(s.q, s.qd, delta), H));
   }
   return e;
 }

@@ -60,7 +60,7 @@ PendulumResult PendulumPeriod(const Params& p, double beta0, double duration, do
 
 struct ConservationResult {
   double energy_drift_rel = 0;  // max |E - E0| / (V0 - V_eq), V_eq: potential hanging straight down
-  double com_altitude_drift_m = 0;  // max |h_com - h_com(0)| of the whole system
+  double com_altitude_drift_m = 0;          // max |h_com - h_com(0)| of the whole system
   double balloon_altitude_excursion_m = 0;  // max |h_B - h_B(0)|
 };
 // aero off, from the tilted start at rest, engine with RK4 at dt

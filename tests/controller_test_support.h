@@ -10,7 +10,9 @@
 
 namespace stratosat {
 
-inline Params TestParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
+inline Params TestParams() {
+  return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml");
+}
 
 // mid-maneuver (t = 4800 s of the paper scenario, rounded from its timeseries.csv), with the
 // tracking error, tether angle error and yaw rate enlarged so every term of the laws matters

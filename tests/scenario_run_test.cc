@@ -27,7 +27,8 @@ class PaperScenario : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::filesystem::path(TempDir("paper"));
-    summary_ = new nlohmann::json(RunTo(LoadScenario(PaperScenarioPath()), "mujoco", *dir_).summary);
+    summary_ =
+        new nlohmann::json(RunTo(LoadScenario(PaperScenarioPath()), "mujoco", *dir_).summary);
   }
   static void TearDownTestSuite() {
     std::filesystem::remove_all(*dir_);
@@ -51,8 +52,8 @@ TEST(ScenarioRunTest, ClosedLoopEngineVersusAnalyticFullScenario) {
     dbeta = std::max(dbeta, std::fabs(a.s.q[kBeta] - b.s.q[kBeta]));
     ddelta = std::max(ddelta, std::fabs(a.delta - b.delta));
   }
-  std::cout << "10000 s closed loop, engine - analytic: max |dy| = " << dy << " m, max |dbeta| = "
-            << dbeta << " rad, max |ddelta| = " << ddelta << " rad\n";
+  std::cout << "10000 s closed loop, engine - analytic: max |dy| = " << dy
+            << " m, max |dbeta| = " << dbeta << " rad, max |ddelta| = " << ddelta << " rad\n";
   // bounds of the controller issue; the pointwise agreement is ~1e-13 relative, and these bounds
   // leave room for its growth over 1e5 steps of a stable closed loop
   EXPECT_LE(dy, 1e-4);
@@ -61,17 +62,22 @@ TEST(ScenarioRunTest, ClosedLoopEngineVersusAnalyticFullScenario) {
 }
 
 // Bands derived by hand from Table 1 (not from our output):
-//  * tracking: the paper reports "about 1 m"; our inner loops are the paper's laws, so the same order:
-//    0.3 m .. 3 m. At 10000 s y_d has nearly arrived (500 (1 - tanh 5) = 0.045 m to go): |e| < 0.1 m.
+//  * tracking: the paper reports "about 1 m"; our inner loops are the paper's laws, so the same
+//  order:
+//    0.3 m .. 3 m. At 10000 s y_d has nearly arrived (500 (1 - tanh 5) = 0.045 m to go): |e| < 0.1
+//    m.
 //  * beta: the peak lateral force is T_y = M y_d'' - A_B2 with max y_d'' = 500 k^2 (4 / 3^1.5) =
-//    3.85e-4 m/s^2 (k = 1e-3 1/s) and |A_B2| <= k_B y'^2 = 13.74 * 0.5^2 = 3.4 N near the maneuver's
-//    middle, so |T_y| ~ 3.4 .. 6 N and beta ~ atan(T_y / W) = 3.5e-3 .. 6e-3 rad (W = 985 N).
-//  * rudder: the sail force that holds beta is |A_S| ~ |T_y| ~ 5 N, beta_S = A_S / (Q_S S_S 2 pi) with
+//    3.85e-4 m/s^2 (k = 1e-3 1/s) and |A_B2| <= k_B y'^2 = 13.74 * 0.5^2 = 3.4 N near the
+//    maneuver's middle, so |T_y| ~ 3.4 .. 6 N and beta ~ atan(T_y / W) = 3.5e-3 .. 6e-3 rad (W =
+//    985 N).
+//  * rudder: the sail force that holds beta is |A_S| ~ |T_y| ~ 5 N, beta_S = A_S / (Q_S S_S 2 pi)
+//  with
 //    Q_S = 0.5 rho 25^2 = 2.64 Pa -> 0.05 rad; yaw balance x_OA A_S + x_OR A_R = 0 gives
-//    delta + beta_S = -(x_OA / x_OR)(S_S / S_R) beta_S = -0.605 beta_S, delta = -1.6 beta_S ~ -4.6 deg:
-//    band -3 .. -8 deg after the first second (the initial yaw transient is excluded, as the paper's
-//    figure does), and |beta_S + delta| ~ 0.6 beta_S well inside the paper's 10 deg range.
-//  * altitude: with the exact balance the centre of inertia keeps its height, so the balloon moves by
+//    delta + beta_S = -(x_OA / x_OR)(S_S / S_R) beta_S = -0.605 beta_S, delta = -1.6 beta_S ~ -4.6
+//    deg: band -3 .. -8 deg after the first second (the initial yaw transient is excluded, as the
+//    paper's figure does), and |beta_S + delta| ~ 0.6 beta_S well inside the paper's 10 deg range.
+//  * altitude: with the exact balance the centre of inertia keeps its height, so the balloon moves
+//  by
 //    the tether geometry only, (M_e l / M_T) (1 - cos beta) ~ 225 m * beta^2 / 2 < 1 cm.
 //  * alpha: driven only by the sail force's small x component: |alpha| << |beta|.
 TEST_F(PaperScenario, MetricsInDerivedBands) {
@@ -105,7 +111,8 @@ TEST_F(PaperScenario, GoldenSummary) {
   // guards against silent regressions: the run is deterministic, so the figures may change only by
   // what a different libm or compiler could do to them (1e-6 relative is far above that and far
   // below any physical or control change)
-  std::ifstream in(std::string(STRATOSAT_SOURCE_DIR) + "/tests/golden/paper_orbit_change_summary.json");
+  std::ifstream in(std::string(STRATOSAT_SOURCE_DIR) +
+                   "/tests/golden/paper_orbit_change_summary.json");
   ASSERT_TRUE(in) << "missing tests/golden/paper_orbit_change_summary.json";
   const nlohmann::json golden = nlohmann::json::parse(in);
   for (const char* key :
@@ -152,9 +159,10 @@ TEST(ScenarioRunTest, DefaultStepIsConverged) {
 
 TEST(ScenarioRunTest, NoFeedforwardIsStable) {
   // PAPER_ERRATA.md: with all feed-forward derivatives zero the loop is stable. It also says this
-  // tracks worse; with eq. (6) as printed it does not (README, "Paper comparison"): eq. (6)'s beta_d
-  // is biased (next test), the outer loop never runs ideally, and the feed-forward derivatives taken
-  // along the ideal loops anticipate a return that does not come. Both stay within the band.
+  // tracks worse; with eq. (6) as printed it does not (README, "Paper comparison"): eq. (6)'s
+  // beta_d is biased (next test), the outer loop never runs ideally, and the feed-forward
+  // derivatives taken along the ideal loops anticipate a return that does not come. Both stay
+  // within the band.
   Scenario sc = LoadScenario(PaperScenarioPath());
   const auto dir = TempDir("noff");
   const double with_ff = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];

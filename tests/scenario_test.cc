@@ -89,8 +89,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "controller.tether_relation"},
         BadCase{"sample_interval", "sample_interval = 1.0", "sample_interval = 0.0",
                 "output.sample_interval"},
-        BadCase{"params_missing", "name = \"paper_orbit_change\"",
-                "name = \"x\"\nparams_x = 1", "scenario.params_x"}),
+        BadCase{"params_missing", "name = \"paper_orbit_change\"", "name = \"x\"\nparams_x = 1",
+                "scenario.params_x"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
 
 TEST(ScenarioTest, MissingParamsFileNamesIt) {

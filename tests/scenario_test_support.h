@@ -24,8 +24,8 @@ inline std::string ReadText(const std::string& path) {
 // a fresh temporary folder, unique per call
 inline std::filesystem::path TempDir(const std::string& tag) {
   static std::mt19937_64 rng(std::random_device{}());
-  auto dir = std::filesystem::temp_directory_path() /
-             ("stratosat_" + tag + "_" + std::to_string(rng()));
+  auto dir =
+      std::filesystem::temp_directory_path() / ("stratosat_" + tag + "_" + std::to_string(rng()));
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -35,7 +35,8 @@ TEST(TetherControlTest, DesignModelBetaFollowsEquation11) {
   b1[kBeta] = p.l * std::cos(s.q[kBeta]);
   const Vec5 residual = H.topLeftCorner<5, 5>() * d.q1dd + N1 - b1 * d.A_S_d;
   // residual of a solve with entries up to I_e ~ 2e10 kg m^2: relative to the largest term
-  const double scale = (H.topLeftCorner<5, 5>() * d.q1dd).cwiseAbs().maxCoeff() + N1.cwiseAbs().maxCoeff();
+  const double scale =
+      (H.topLeftCorner<5, 5>() * d.q1dd).cwiseAbs().maxCoeff() + N1.cwiseAbs().maxCoeff();
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-12 * scale);
   std::cout << "A_S^d = " << d.A_S_d << " N, Delta_2 = " << d.delta2 << " rad/s^2\n";
 }

@@ -30,21 +30,25 @@ int main(int argc, char** argv) {
 
   RunOptions ro;
   auto* run = app.add_subcommand("run", "run a scenario -> DIR/timeseries.csv, DIR/summary.json");
-  run->add_option("scenario", ro.scenario, "scenario file (TOML), e.g. scenarios/paper_orbit_change.toml")
+  run->add_option("scenario", ro.scenario,
+                  "scenario file (TOML), e.g. scenarios/paper_orbit_change.toml")
       ->required();
   run->add_option("--engine", ro.engine, "mujoco or analytic (default: the scenario's)");
   run->add_option("--out", ro.out, "output folder (default: out/<scenario name>)");
-  run->add_flag("--no-progress", [&](std::int64_t) { ro.progress = false; }, "no progress bar");
+  run->add_flag(
+      "--no-progress", [&](std::int64_t) { ro.progress = false; }, "no progress bar");
 
   RenderCommandOptions vo2;
-  auto* render = app.add_subcommand("render", "render a scenario's MuJoCo run to an MP4 (headless)");
+  auto* render =
+      app.add_subcommand("render", "render a scenario's MuJoCo run to an MP4 (headless)");
   render->add_option("scenario", vo2.scenario, "scenario file (TOML)")->required();
   render->add_option("--out", vo2.out, "video file (default: out/<scenario name>/video.mp4)");
   render->add_option("--size", vo2.size, "frame size WxH (default 1280x720)");
   render->add_option("--fps", vo2.fps, "frames per second (default 30)");
   render->add_option("--speed", vo2.speed,
                      "simulated seconds per video second (default: the run in 40 s of video)");
-  render->add_flag("--no-progress", [&](std::int64_t) { vo2.progress = false; }, "no progress bar");
+  render->add_flag(
+      "--no-progress", [&](std::int64_t) { vo2.progress = false; }, "no progress bar");
 
   ExportOptions eo;
   eo.params = default_params;
