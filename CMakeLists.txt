@@ -115,6 +115,10 @@ if(benchmark_FOUND)
   target_link_libraries(step_benchmark PRIVATE stratosat_app benchmark::benchmark)
   target_compile_definitions(step_benchmark PRIVATE STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
 endif()
+# instruction counts under callgrind (benchmarks/step_instructions.cc says how)
+add_executable(step_instructions benchmarks/step_instructions.cc)
+target_link_libraries(step_instructions PRIVATE stratosat_app)
+target_compile_definitions(step_instructions PRIVATE STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
 
 # ---- fuzzing (issue 5): fuzz/params_scenario_fuzzer, only with -DSTRATOSAT_FUZZ=ON (fuzz/build.sh) ----
 if(STRATOSAT_FUZZ)
