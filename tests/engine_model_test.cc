@@ -22,6 +22,7 @@
 #include "input_error.h"
 #include "mjcf_builder.h"
 #include "params.h"
+#include "text_mutation.h"
 
 namespace stratosat {
 namespace {
@@ -52,18 +53,6 @@ class TempFile {
  private:
   std::string path_;
 };
-
-// the text with the single occurrence of `from` replaced by `to` (fails the test if `from` is not
-// there exactly once: a mutation that does nothing would test the good model)
-std::string ReplaceOnce(const std::string& text, const std::string& from, const std::string& to) {
-  const size_t pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "mutation target not found: " << from;
-  if (pos == std::string::npos) return text;
-  EXPECT_EQ(text.find(from, pos + 1), std::string::npos) << "mutation target not unique: " << from;
-  std::string out = text;
-  out.replace(pos, from.size(), to);
-  return out;
-}
 
 // the text without the block from `begin` to the end of `end` (both included)
 std::string RemoveBlock(const std::string& text, const std::string& begin, const std::string& end) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "input_error.h"
+#include "text_mutation.h"
 
 namespace stratosat {
 namespace {
@@ -30,18 +31,6 @@ std::string ReadFile(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-// the text with the single occurrence of `from` replaced by `to` (fails the test if `from` is not
-// found exactly once: a mutation that silently does nothing would test the good file)
-std::string ReplaceOnce(const std::string& text, const std::string& from, const std::string& to) {
-  const size_t pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << "mutation target not found: " << from;
-  if (pos == std::string::npos) return text;
-  EXPECT_EQ(text.find(from, pos + 1), std::string::npos) << "mutation target not unique: " << from;
-  std::string out = text;
-  out.replace(pos, from.size(), to);
-  return out;
 }
 
 // 1-based line number of the first occurrence of `needle`
