@@ -109,7 +109,7 @@ if(benchmark_FOUND)
 endif()
 # ---- end rendering --------------------------------------------------------------------------
 
-# ---- speed benchmarks (benchmarks/step_benchmark.cc; tools/bench.sh runs them) ----------------
+# ---- speed benchmarks (benchmarks/step_benchmark.cc; README, "Performance") -------------------
 if(benchmark_FOUND)
   add_executable(step_benchmark benchmarks/step_benchmark.cc)
   target_link_libraries(step_benchmark PRIVATE stratosat_app benchmark::benchmark)

@@ -1,4 +1,5 @@
-// Speed of the simulation (Google Benchmark; run by tools/bench.sh, never asserted in tests):
+// Speed of the simulation (Google Benchmark; ./build/step_benchmark --benchmark_repetitions=5;
+// never asserted in tests):
 //   BareStep         mj_step of the same MJCF with no callbacks installed (MuJoCo alone)
 //   LoadsStep        EngineSim::Step with the force callbacks, constant delta
 //   ControlledStep   EngineSim::Step with the callbacks and the hierarchical controller
