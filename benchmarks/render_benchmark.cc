@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "engine_sim.h"
-#include "params.h"
+#include "model/params.h"
+#include "mujoco/engine_sim.h"
 #include "render/frame_renderer.h"
 #include "render/video_encoder.h"
 

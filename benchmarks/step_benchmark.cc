@@ -12,11 +12,13 @@
 #include <memory>
 #include <string>
 
-#include "engine_sim.h"
-#include "hierarchical_controller.h"
-#include "lagrange_model.h"
-#include "scenario.h"
-#include "scenario_run.h"
+#include "analytic/lagrange_model.h"
+#include "control/hierarchical_controller.h"
+#include "io/scenario.h"
+#include "mujoco/engine_sim.h"
+#include "sim/interrupt.h"
+#include "sim/run_scenario.h"
+#include "sim/scenario_run.h"
 
 namespace stratosat {
 namespace {

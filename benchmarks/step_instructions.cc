@@ -6,9 +6,9 @@
 // delta), and with the callbacks and the hierarchical controller.
 #include <string>
 
-#include "engine_sim.h"
-#include "hierarchical_controller.h"
-#include "scenario.h"
+#include "control/hierarchical_controller.h"
+#include "io/scenario.h"
+#include "mujoco/engine_sim.h"
 
 namespace {
 

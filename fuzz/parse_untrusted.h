@@ -7,9 +7,9 @@
 
 #include <string>
 
-#include "input_error.h"
-#include "params.h"
-#include "scenario.h"
+#include "io/input_error.h"
+#include "io/scenario.h"
+#include "model/params.h"
 
 namespace stratosat {
 

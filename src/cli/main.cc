@@ -13,8 +13,8 @@
 #include <iostream>
 #include <string>
 
-#include "commands.h"
-#include "input_error.h"
+#include "cli/commands.h"
+#include "io/input_error.h"
 
 int main(int argc, char** argv) {
   using namespace stratosat;

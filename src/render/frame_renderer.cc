@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "frames.h"
-#include "mjcf_builder.h"
+#include "model/frames.h"
+#include "mujoco/mjcf_builder.h"
 
 namespace stratosat {
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "input_error.h"
+#include "io/input_error.h"
 #include "render/video_encoder.h"
 
 namespace stratosat {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine_sim.h"
+#include "mujoco/engine_sim.h"
 #include "render/frame_renderer.h"
 
 namespace stratosat {

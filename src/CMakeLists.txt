@@ -1,0 +1,54 @@
+# One library per folder; each depends only on the ones below it:
+#
+#   cli        the subcommands (the stratosat program only parses arguments)
+#   render     headless OSMesa frames and the MP4 through ffmpeg      (not needed to run a scenario)
+#   validation engine-vs-analytic comparisons
+#   sim        running a scenario: stepping, samples, metrics, outputs; scenario files (io/scenario)
+#   mujoco     the MJCF, the engine model and its callbacks            control  the 4-level controller
+#   analytic   the Lagrange reference model (Eigen)
+#   model      parameters, state, frames, aerodynamic law
+#   io         TOML input, input errors, atomic output files
+# Every header is included by its path below src/, e.g. "model/params.h".
+
+add_library(stratosat_io io/toml_input.cc io/atomic_file.cc)
+target_include_directories(stratosat_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stratosat_io PUBLIC tomlplusplus::tomlplusplus)
+
+add_library(stratosat_model model/params.cc model/aero.cc)
+target_link_libraries(stratosat_model PUBLIC stratosat_io)
+
+add_library(stratosat_analytic analytic/lagrange_model.cc)
+target_link_libraries(stratosat_analytic PUBLIC stratosat_model Eigen3::Eigen)
+
+add_library(stratosat_control control/trajectory.cc control/balloon_tracking.cc
+                              control/tether_control.cc control/sail_yaw_reference.cc
+                              control/yaw_control.cc control/hierarchical_controller.cc)
+target_link_libraries(stratosat_control PUBLIC stratosat_analytic)
+
+add_library(stratosat_mujoco mujoco/mjcf_builder.cc mujoco/engine_model.cc
+                             mujoco/force_callbacks.cc mujoco/engine_sim.cc)
+target_link_libraries(stratosat_mujoco PUBLIC stratosat_model Eigen3::Eigen mujoco::mujoco)
+
+add_library(stratosat_validation validation/validation.cc)
+target_link_libraries(stratosat_validation PUBLIC stratosat_mujoco stratosat_analytic)
+
+add_library(stratosat_sim io/scenario.cc sim/sample.cc sim/interrupt.cc sim/scenario_run.cc
+                          sim/run_scenario.cc sim/run_metrics.cc)
+target_link_libraries(stratosat_sim PUBLIC stratosat_control stratosat_mujoco
+                                           nlohmann_json::nlohmann_json)
+
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+add_library(stratosat_render render/offscreen_context.cc render/frame_renderer.cc
+                             render/video_encoder.cc render/render_run.cc)
+target_include_directories(stratosat_render PRIVATE ${OSMESA_INCLUDE_DIR})
+target_link_libraries(stratosat_render PUBLIC stratosat_mujoco PRIVATE ${OSMESA_LIBRARY})
+
+add_library(stratosat_cli cli/commands.cc)
+target_link_libraries(stratosat_cli PUBLIC stratosat_sim stratosat_validation stratosat_render)
+
+add_executable(stratosat cli/main.cc)
+target_link_libraries(stratosat PRIVATE stratosat_cli CLI11::CLI11)
+target_compile_definitions(stratosat PRIVATE STRATOSAT_MODELS_DIR="${STRATOSAT_MODELS_DIR}")
+# the program is built at the top of the build folder (./build/stratosat, as README says)
+set_target_properties(stratosat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

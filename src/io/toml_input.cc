@@ -1,0 +1,170 @@
+#include "io/toml_input.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "io/input_error.h"
+
+namespace stratosat {
+
+namespace {
+
+std::string Num(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+std::string TypeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "not a number";
+  }
+}
+
+std::string Join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+}  // namespace
+
+std::string RangeText(const std::string& key, double lo, bool lo_open, double hi,
+                      const std::string& unit) {
+  return Num(lo) + (lo_open ? " < " : " <= ") + key + " <= " + Num(hi) + (unit.empty() ? "" : " ") +
+         unit;
+}
+
+TomlInput::TomlInput(const std::string& text, const std::string& name) : name_(name) {
+  try {
+    root_ = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw InputError(name, "line " + std::to_string(e.source().begin.line),
+                     "TOML syntax error: " + std::string(e.description()));
+  }
+}
+
+TomlInput TomlInput::FromFile(const std::string& path) {
+  // status with an error code: an over-long or otherwise odd path is an input error, not a crash;
+  // devices and pipes are refused (reading /dev/zero would never end)
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) throw InputError(path, "", "is a folder, not a file");
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError(path, "", "is not a regular file", "a TOML text file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open file (missing or unreadable)");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read file");
+  return TomlInput(buf.str(), path);
+}
+
+std::string TomlInput::Line(const toml::node& n) {
+  const auto& src = n.source();
+  if (src.begin.line == 0) return "";
+  return " (line " + std::to_string(src.begin.line) + ")";
+}
+
+void TomlInput::RejectUnknown(const std::map<std::string, std::vector<std::string>>& layout) const {
+  std::vector<std::string> sections;
+  for (const auto& [s, keys] : layout) sections.push_back(s);
+  for (const auto& [sec_key, sec_node] : root_) {
+    const std::string sec(sec_key.str());
+    const auto it = layout.find(sec);
+    if (it == layout.end()) {
+      throw InputError(name_, sec + Line(sec_node), "unknown section", Join(sections));
+    }
+    const toml::table* tbl = sec_node.as_table();
+    if (!tbl) throw InputError(name_, sec + Line(sec_node), "must be a table [" + sec + "]");
+    for (const auto& [key, node] : *tbl) {
+      const std::string k(key.str());
+      bool known = false;
+      for (const auto& allowed : it->second) known = known || allowed == k;
+      if (!known)
+        throw InputError(name_, sec + "." + k + Line(node), "unknown key", Join(it->second));
+    }
+  }
+}
+
+const toml::node* TomlInput::Node(const std::string& section, const std::string& key) const {
+  return root_[section][key].node();
+}
+
+bool TomlInput::Has(const std::string& section, const std::string& key) const {
+  return Node(section, key) != nullptr;
+}
+
+double TomlInput::NumberFrom(const toml::node& n, const std::string& key,
+                             const std::string& accepted) const {
+  double v;
+  if (auto f = n.as_floating_point()) {
+    v = f->get();
+  } else if (auto i = n.as_integer()) {
+    v = static_cast<double>(i->get());
+  } else {
+    throw InputError(name_, key + Line(n), "is " + TypeName(n) + ", expected a number", accepted);
+  }
+  if (std::isnan(v)) throw InputError(name_, key + Line(n), "is NaN", accepted);
+  if (std::isinf(v)) throw InputError(name_, key + Line(n), "is infinite", accepted);
+  return v;
+}
+
+double TomlInput::Number(const std::string& section, const std::string& key, double lo,
+                         bool lo_open, double hi, const std::string& unit) const {
+  const std::string full = section + "." + key;
+  const std::string accepted = RangeText(key, lo, lo_open, hi, unit);
+  const toml::node* n = Node(section, key);
+  if (!n) throw InputError(name_, full, "missing required key", accepted);
+  const double v = NumberFrom(*n, full, accepted);
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  if (!lo_ok || v > hi)
+    throw InputError(name_, full + Line(*n), "out of range: " + Num(v), accepted);
+  return v;
+}
+
+std::string TomlInput::String(const std::string& section, const std::string& key) const {
+  const std::string full = section + "." + key;
+  const toml::node* n = Node(section, key);
+  if (!n) throw InputError(name_, full, "missing required key", "a string");
+  const auto* s = n->as_string();
+  if (!s) throw InputError(name_, full + Line(*n), "is " + TypeName(*n) + ", expected a string");
+  return s->get();
+}
+
+std::string TomlInput::Choice(const std::string& section, const std::string& key,
+                              const std::vector<std::string>& allowed) const {
+  const std::string full = section + "." + key;
+  const toml::node* n = Node(section, key);
+  if (!n) throw InputError(name_, full, "missing required key", Join(allowed));
+  const auto* s = n->as_string();
+  if (!s) {
+    throw InputError(name_, full + Line(*n), "is " + TypeName(*n) + ", expected a string",
+                     Join(allowed));
+  }
+  for (const auto& a : allowed)
+    if (s->get() == a) return a;
+  throw InputError(name_, full + Line(*n), "unknown value \"" + s->get() + "\"", Join(allowed));
+}
+
+}  // namespace stratosat

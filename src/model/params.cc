@@ -1,0 +1,97 @@
+// Parameter file loader: TOML -> validated Params.
+//
+// The file has sections [balloon], [tether], [sail], [rudder], [wind]; every key listed in Specs()
+// is required, no other key is accepted, every value must be a finite number inside its range.
+#include "model/params.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/input_error.h"
+#include "io/toml_input.h"
+
+namespace stratosat {
+
+namespace {
+
+// one accepted key: where it lives, its unit, its accepted range and which field it fills
+struct Spec {
+  const char* section;
+  const char* key;
+  const char* unit;
+  double lo;     // lower bound
+  bool lo_open;  // true: value > lo, false: value >= lo
+  double hi;     // upper bound (inclusive)
+  double Params::*field;
+};
+
+// Ranges are physical plausibility bounds, wide enough for any stratospheric-satellite design study
+// and tight enough to catch unit mistakes (a length in km, a mass in g) and sign errors. Air
+// densities may be zero (aerodynamics off, used by the conservation checks).
+const std::vector<Spec>& Specs() {
+  static const std::vector<Spec> specs = {
+      {"balloon", "m_B", "kg", 0, true, 1e6, &Params::m_B},
+      {"balloon", "m_added", "kg", 0, false, 1e6, &Params::m_added},
+      {"balloon", "g_B", "m/s^2", 0, true, 20, &Params::g_B},
+      {"balloon", "rho_B", "kg/m^3", 0, false, 1.5, &Params::rho_B},
+      {"balloon", "S_B", "m^2", 0, true, 1e6, &Params::S_B},
+      {"balloon", "C_Bx", "-", 0, false, 10, &Params::C_Bx},
+      {"tether", "m_T", "kg", 0, true, 1e5, &Params::m_T},
+      {"tether", "l", "m", 100, false, 50000, &Params::l},
+      {"tether", "g_T", "m/s^2", 0, true, 20, &Params::g_T},
+      {"sail", "m_S", "kg", 0, true, 1e5, &Params::m_S},
+      {"sail", "g_S", "m/s^2", 0, true, 20, &Params::g_S},
+      {"sail", "J_z", "kg m^2", 0, true, 1e7, &Params::J_z},
+      {"sail", "rho_S", "kg/m^3", 0, false, 1.5, &Params::rho_S},
+      {"sail", "S_S", "m^2", 0, true, 1e4, &Params::S_S},
+      {"sail", "C_SC", "1/rad", 0, false, 20, &Params::C_SC},
+      {"sail", "x_OA", "m", -100, false, 100, &Params::x_OA},
+      {"sail", "z_OA", "m", -100, false, 100, &Params::z_OA},
+      {"sail", "z_OC", "m", -100, false, 100, &Params::z_OC},
+      {"rudder", "S_R", "m^2", 0, false, 1e4, &Params::S_R},
+      {"rudder", "C_RC", "1/rad", 0, false, 20, &Params::C_RC},
+      {"rudder", "x_OR", "m", -100, false, 100, &Params::x_OR},
+      {"rudder", "z_OR", "m", -100, false, 100, &Params::z_OR},
+      {"rudder", "delta_max", "rad", 0, true, 1.5707963267948966, &Params::delta_max},
+      {"wind", "V35", "m/s", -200, false, 200, &Params::V35},
+      {"wind", "V20", "m/s", -200, false, 200, &Params::V20},
+  };
+  return specs;
+}
+
+Params FromInput(const TomlInput& in) {
+  // reject unknown sections and keys first, so a typo is reported as a typo, not a missing key
+  std::map<std::string, std::vector<std::string>> layout;
+  for (const Spec& s : Specs()) layout[s.section].push_back(s.key);
+  layout["balloon"].push_back("B");
+  in.RejectUnknown(layout);
+
+  Params p;
+  for (const Spec& s : Specs())
+    p.*(s.field) = in.Number(s.section, s.key, s.lo, s.lo_open, s.hi, s.unit);
+
+  // buoyancy: "balance" (Assumption 2, exact balance) or a number of newtons
+  const std::string b_accepted = "\"balance\" or a number 0 < B <= 1e8 N";
+  const toml::node* b = in.Node("balloon", "B");
+  if (!b) throw InputError(in.name(), "balloon.B", "missing required key", b_accepted);
+  if (b->is_string()) {
+    in.Choice("balloon", "B", {"balance"});
+    p.B = p.Weight();
+    p.B_is_balance = true;
+  } else {
+    p.B = in.Number("balloon", "B", 0, true, 1e8, "N");
+    p.B_is_balance = false;
+  }
+  return p;
+}
+
+}  // namespace
+
+Params ParseParams(const std::string& toml_text, const std::string& name) {
+  return FromInput(TomlInput(toml_text, name));
+}
+
+Params LoadParams(const std::string& path) { return FromInput(TomlInput::FromFile(path)); }
+
+}  // namespace stratosat

@@ -1,0 +1,125 @@
+#include "mujoco/engine_model.h"
+
+#include <cmath>
+
+#include "io/input_error.h"
+#include "model/frames.h"
+#include "mujoco/mjcf_builder.h"
+
+namespace stratosat {
+
+namespace {
+
+struct JointSpec {
+  const char* name;
+  int type;     // mjtJoint
+  Vec3 axis_P;  // expected axis, paper frame (converted to MuJoCo's world frame via frames.h)
+  int body;     // 0 balloon, 1 tether, 2 sail_gimbal, 3 sail
+};
+
+}  // namespace
+
+EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
+  using namespace mjcf_names;
+  EngineIndex idx;
+  const char* bodies[4] = {kBalloon, kTether, kSailGimbal, kSail};
+  const char* tree = "world > balloon > tether > sail_gimbal > sail";
+  int body_id[4];
+  for (int b = 0; b < 4; ++b) {
+    body_id[b] = mj_name2id(m, mjOBJ_BODY, bodies[b]);
+    if (body_id[b] < 0) throw InputError(source, std::string("body ") + bodies[b], "missing", tree);
+    const int parent = b == 0 ? 0 : body_id[b - 1];
+    if (m->body_parentid[body_id[b]] != parent) {
+      throw InputError(source, std::string("body ") + bodies[b], "wrong parent", tree);
+    }
+  }
+  idx.body_balloon = body_id[0];
+  idx.body_tether = body_id[1];
+  idx.body_sail_gimbal = body_id[2];
+  idx.body_sail = body_id[3];
+
+  const JointSpec joints[8] = {
+      {kBalloonX, mjJNT_SLIDE, {1, 0, 0}, 0},   {kBalloonY, mjJNT_SLIDE, {0, 1, 0}, 0},
+      {kBalloonZ, mjJNT_SLIDE, {0, 0, 1}, 0},   {kAlpha, mjJNT_HINGE, {0, -1, 0}, 1},
+      {kBeta, mjJNT_HINGE, {-1, 0, 0}, 1},      {kLevelBeta, mjJNT_HINGE, {1, 0, 0}, 2},
+      {kLevelAlpha, mjJNT_HINGE, {0, 1, 0}, 2}, {kYaw, mjJNT_HINGE, {0, 0, 1}, 3},
+  };
+  if (m->njnt != 8 || m->nq != 8 || m->nv != 8) {
+    throw InputError(source, "joints",
+                     "model has " + std::to_string(m->njnt) +
+                         " joints, nq=" + std::to_string(m->nq) + ", nv=" + std::to_string(m->nv),
+                     "exactly the 8 joints balloon_x, balloon_y, balloon_z, tether_alpha, "
+                     "tether_beta, sail_level_beta, sail_level_alpha, sail_yaw");
+  }
+  for (int j = 0; j < 8; ++j) {
+    const JointSpec& s = joints[j];
+    const int id = mj_name2id(m, mjOBJ_JOINT, s.name);
+    const std::string key = std::string("joint ") + s.name;
+    if (id < 0) {
+      throw InputError(source, key, "missing",
+                       std::string(s.type == mjJNT_SLIDE ? "a slide" : "a hinge") +
+                           " joint named " + s.name + " on body " + bodies[s.body]);
+    }
+    if (id != j)
+      throw InputError(source, key, "out of order (joint #" + std::to_string(id) + ")",
+                       "joint #" + std::to_string(j));
+    if (m->jnt_type[id] != s.type) {
+      throw InputError(source, key, "wrong type", s.type == mjJNT_SLIDE ? "slide" : "hinge");
+    }
+    if (m->jnt_bodyid[id] != body_id[s.body]) {
+      throw InputError(source, key, "on the wrong body", bodies[s.body]);
+    }
+    // jnt_axis is in the body frame; all bodies are world-aligned at qpos0
+    const Vec3 want = PaperToWorld(s.axis_P);
+    for (int k = 0; k < 3; ++k) {
+      if (std::fabs(m->jnt_axis[3 * id + k] - want[k]) > 1e-12) {
+        throw InputError(source, key + " axis", "unexpected direction",
+                         std::to_string(want[0]) + " " + std::to_string(want[1]) + " " +
+                             std::to_string(want[2]) + " (MuJoCo world frame)");
+      }
+    }
+    idx.qpos[j] = m->jnt_qposadr[id];
+    idx.dof[j] = m->jnt_dofadr[id];
+  }
+  const int paper_joint[6] = {0, 1, 2, 3, 4, 7};
+  for (int i = 0; i < 6; ++i) idx.paper_dof[i] = idx.dof[paper_joint[i]];
+
+  // the two level hinges must be tied to beta and alpha one-to-one
+  int found = 0;
+  for (int e = 0; e < m->neq; ++e) {
+    if (m->eq_type[e] != mjEQ_JOINT) continue;
+    const int j1 = m->eq_obj1id[e], j2 = m->eq_obj2id[e];
+    const mjtNum* c = m->eq_data + mjNEQDATA * e;
+    const bool identity = c[0] == 0 && c[1] == 1 && c[2] == 0 && c[3] == 0 && c[4] == 0;
+    if (identity && ((j1 == 5 && j2 == 4) || (j1 == 6 && j2 == 3))) ++found;
+  }
+  if (found != 2) {
+    throw InputError(source, "equality",
+                     "the sail's level hinges are not tied to the tether angles",
+                     "joint equalities sail_level_beta = tether_beta, sail_level_alpha = "
+                     "tether_alpha (polycoef 0 1 0 0 0)");
+  }
+
+  idx.actuator_rudder = mj_name2id(m, mjOBJ_ACTUATOR, mjcf_names::kRudder);
+  if (idx.actuator_rudder < 0 || m->nu != 1) {
+    throw InputError(source, "actuator rudder", "missing", "one actuator named rudder");
+  }
+  if (m->nuserdata < 1) {
+    throw InputError(source, "size nuserdata", "no userdata slot for the simulation context",
+                     "nuserdata >= 1");
+  }
+  if (m->opt.gravity[0] != 0 || m->opt.gravity[1] != 0 || m->opt.gravity[2] != 0) {
+    throw InputError(source, "option gravity", "world gravity must be off",
+                     "0 0 0 (per-body gravity is applied by the callbacks)");
+  }
+  return idx;
+}
+
+Mat86 PaperToEngineMap(const EngineIndex& idx) {
+  Mat86 G = Mat86::Zero();
+  const int paper_of_joint[8] = {0, 1, 2, 3, 4, 4, 3, 5};  // x y z a b (b) (a) psi
+  for (int j = 0; j < 8; ++j) G(idx.dof[j], paper_of_joint[j]) = 1.0;
+  return G;
+}
+
+}  // namespace stratosat

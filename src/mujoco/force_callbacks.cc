@@ -1,0 +1,175 @@
+#include "mujoco/force_callbacks.h"
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+
+#include "model/frames.h"
+
+namespace stratosat {
+
+namespace {
+
+static_assert(sizeof(EngineContext*) <= sizeof(mjtNum), "context pointer must fit a userdata slot");
+
+void PassiveCallback(const mjModel* m, mjData* d) {
+  EngineContext* ctx = FindContext(m, d);
+  if (!ctx) return;
+  ApplyBalloonTetherLoads(m, d, *ctx, kAllLoads, d->qfrc_passive);
+}
+
+void ControlCallback(const mjModel* m, mjData* d) {
+  EngineContext* ctx = FindContext(m, d);
+  if (!ctx) return;
+  if (ctx->control_due && ctx->policy) {
+    d->ctrl[ctx->idx.actuator_rudder] = ctx->policy->Update(d->time, ReadState(d, *ctx));
+  }
+  ctx->control_due = false;
+  ApplySailLoads(m, d, *ctx, kAllLoads, RudderDeflection(m, d, *ctx), d->qfrc_passive);
+}
+
+std::mutex g_callback_mutex;  // guards g_callback_users and the installation itself
+int g_callback_users = 0;
+
+}  // namespace
+
+EngineKinematics ReadKinematics(const mjModel* m, const mjData* d, const EngineContext& ctx) {
+  EngineKinematics k;
+  const int s = ctx.idx.body_sail;
+  // 6D velocities [angular; linear] at the body frames' origins, world orientation
+  // the balloon's slide velocities are the paper's x', y', z' (mjcf_builder.h)
+  for (int i = 0; i < 3; ++i) k.v_B_P[i] = d->qvel[ctx.idx.dof[i]];
+  mjtNum vel[6];
+  mj_objectVelocity(m, d, mjOBJ_BODY, s, vel, 0);
+  WorldToPaper(vel + 3, k.v_S_P.data());
+  // yaw: heading of the sail's x axis (first column of xmat) in the paper frame
+  const mjtNum* R = d->xmat + 9 * s;
+  double x_axis_W[3] = {R[0], R[3], R[6]}, x_axis_P[3];
+  WorldToPaper(x_axis_W, x_axis_P);
+  k.psi = std::atan2(x_axis_P[1], x_axis_P[0]);
+  return k;
+}
+
+double RudderDeflection(const mjModel* m, const mjData* d, const EngineContext& ctx) {
+  const int a = ctx.idx.actuator_rudder;
+  return mju_clip(d->ctrl[a], m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+}
+
+void ApplyBalloonTetherLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,
+                             mjtNum* qfrc) {
+  const Params& p = ctx.params;
+  const EngineIndex& idx = ctx.idx;
+  // balloon, all at r_B: weight m_B g_B (paper +z is down), buoyancy -B, drag A_B
+  Vec3 f_P{0, 0, 0};
+  if (which & kGravityBuoyancy) f_P[2] += p.m_B * p.g_B - p.B;
+  if (which & kBodyAero) {
+    // the slide joints' velocities are the paper's x', y', z' (mjcf_builder.h)
+    const Vec3 v_B = {d->qvel[idx.dof[0]], d->qvel[idx.dof[1]], d->qvel[idx.dof[2]]};
+    const Vec3 A_B = BalloonDrag(p, v_B);
+    for (int i = 0; i < 3; ++i) f_P[i] += A_B[i];
+  }
+  // One wrench on the tether body at its origin r_B, which lies on both tether hinges: there a
+  // force has the same generalized force on the tether body as on the balloon (the hinges' columns
+  // vanish), so the balloon's loads join the tether's weight, which acts at the tether's midpoint:
+  // force m_T g_T at r_B plus its moment (r_T - r_B) x m_T g_T, with r_T - r_B rotated from the
+  // body's local centre of mass (never a difference of positions 35 km from the origin).
+  const int tether = idx.body_tether;
+  mjtNum f_W[3], torque_W[3] = {0, 0, 0};
+  PaperToWorld(f_P.data(), f_W);
+  if (which & kGravityBuoyancy) {
+    mjtNum w_T[3], r[3];
+    const double w_T_P[3] = {0, 0, p.m_T * p.g_T};
+    PaperToWorld(w_T_P, w_T);
+    mju_rotVecMat(r, m->body_ipos + 3 * tether, d->xmat + 9 * tether);
+    mju_cross(torque_W, r, w_T);
+    mju_addTo3(f_W, w_T);
+  }
+  mjtNum point[3];
+  mju_copy3(point, d->xpos + 3 * tether);
+  mj_applyFT(m, d, f_W, torque_W, point, tether, qfrc);
+}
+
+void ApplySailLoads(const mjModel* m, mjData* d, const EngineContext& ctx, unsigned which,
+                    double delta, mjtNum* qfrc) {
+  const Params& p = ctx.params;
+  const int sail = ctx.idx.body_sail;
+  // one wrench at O_S on the yaw body: force sum, and the moment of each force about O_S from its
+  // offset in the sail frame, rotated by the sail's orientation (never a difference of positions
+  // 35 km from the origin). The weight acts at O_S + (0, 0, z_OC): on the yaw axis, so it gives the
+  // same generalized force on the yaw body as on the gimbal that carries the mass.
+  mjtNum f_W[3] = {0, 0, 0}, torque_W[3] = {0, 0, 0};
+  auto add = [&](const Vec3& f_P, double x, double z) {
+    mjtNum f[3], r[3], local[3], rf[3];
+    PaperToWorld(f_P.data(), f);
+    const double off_S[3] = {x, 0.0, z};
+    PaperToWorld(off_S, local);  // the sail body's axes are MuJoCo-style (y left, z up)
+    mju_rotVecMat(r, local, d->xmat + 9 * sail);
+    mju_cross(rf, r, f);
+    mju_addTo3(f_W, f);
+    mju_addTo3(torque_W, rf);
+  };
+  if (which & kGravityBuoyancy) add({0, 0, p.m_S * p.g_S}, 0.0, p.z_OC);
+  if (which & (kBodyAero | kRudder)) {
+    const EngineKinematics k = ReadKinematics(m, d, ctx);
+    const AeroLoads a = ComputeAero(p, k.v_B_P, k.v_S_P, k.psi, delta);
+    if (which & kBodyAero) add(a.A_S, p.x_OA, p.z_OA);
+    if (which & kRudder) add(a.A_R, p.x_OR, p.z_OR);
+  }
+  mjtNum point[3];
+  mju_copy3(point, d->xpos + 3 * sail);
+  mj_applyFT(m, d, f_W, torque_W, point, sail, qfrc);
+}
+
+void ApplyGravityBuoyancy(const mjModel* m, mjData* d, const EngineContext& ctx, mjtNum* qfrc) {
+  ApplyBalloonTetherLoads(m, d, ctx, kGravityBuoyancy, qfrc);
+  ApplySailLoads(m, d, ctx, kGravityBuoyancy, 0.0, qfrc);
+}
+
+void ApplyBodyAero(const mjModel* m, mjData* d, const EngineContext& ctx, mjtNum* qfrc) {
+  ApplyBalloonTetherLoads(m, d, ctx, kBodyAero, qfrc);
+  ApplySailLoads(m, d, ctx, kBodyAero, 0.0, qfrc);
+}
+
+void ApplyRudderLoad(const mjModel* m, mjData* d, const EngineContext& ctx, double delta,
+                     mjtNum* qfrc) {
+  ApplySailLoads(m, d, ctx, kRudder, delta, qfrc);
+}
+
+State ReadState(const mjData* d, const EngineContext& ctx) {
+  State s;
+  const int joint_of_paper[6] = {0, 1, 2, 3, 4, 7};
+  for (int i = 0; i < 6; ++i) {
+    s.q[i] = d->qpos[ctx.idx.qpos[joint_of_paper[i]]];
+    s.qd[i] = d->qvel[ctx.idx.dof[joint_of_paper[i]]];
+  }
+  return s;
+}
+
+void AttachContext(mjData* d, EngineContext* ctx) {
+  std::memcpy(&d->userdata[0], &ctx, sizeof ctx);
+}
+
+EngineContext* FindContext(const mjModel* m, const mjData* d) {
+  if (m->nuserdata < 1) return nullptr;
+  EngineContext* ctx;
+  std::memcpy(&ctx, &d->userdata[0], sizeof ctx);
+  return (ctx && ctx->model == m) ? ctx : nullptr;
+}
+
+void AcquireCallbacks() {
+  std::lock_guard<std::mutex> lock(g_callback_mutex);
+  if (g_callback_users++ == 0) {
+    mjcb_passive = PassiveCallback;
+    mjcb_control = ControlCallback;
+  }
+}
+
+void ReleaseCallbacks() {
+  std::lock_guard<std::mutex> lock(g_callback_mutex);
+  if (--g_callback_users == 0) {
+    mjcb_passive = nullptr;
+    mjcb_control = nullptr;
+  }
+}
+
+}  // namespace stratosat

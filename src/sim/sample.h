@@ -1,0 +1,31 @@
+// One sample of a run, the row of timeseries.csv: the state at t and what the controller made of it.
+#ifndef STRATOSAT_SIM_SAMPLE_H_
+#define STRATOSAT_SIM_SAMPLE_H_
+
+#include <cmath>
+#include <ostream>
+#include <string>
+
+#include "model/aero.h"
+#include "model/state.h"
+
+namespace stratosat {
+
+// one row of timeseries.csv: the state at t and what the controller made of it
+struct Sample {
+  double t = 0;
+  State s;
+  double delta = 0;                             // rudder deflection applied from t on [rad]
+  double y_d = NAN, beta_d = NAN, psi_d = NAN;  // references (NaN in open loop)
+  AeroLoads aero;                               // at (s, delta)
+};
+
+// the column header of timeseries.csv (names with units)
+std::string TimeseriesHeader();
+
+// one CSV row; every number in its shortest form that reads back to the same double
+void WriteRow(std::ostream& out, const Sample& s);
+
+}  // namespace stratosat
+
+#endif  // STRATOSAT_SIM_SAMPLE_H_

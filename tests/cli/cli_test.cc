@@ -1,0 +1,417 @@
+// The built `stratosat` program end to end, in a subprocess: every bad input on the command line
+// ends with exit code 2, a message on stderr naming the file, key or option and what is accepted,
+// and no output left behind; SIGINT and SIGTERM end a long run with exit code 4, summary.json
+// saying "interrupted" and the CSV rows written so far.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "support/scenario_test_support.h"
+
+namespace stratosat {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kParamsPath = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+
+struct CliResult {
+  int exit_code = -1;    // the program's exit status, or -1 when a signal ended it
+  int term_signal = 0;   // the signal that ended it, if any
+  std::string out, err;  // what it wrote to stdout and stderr
+};
+
+// runs `stratosat args...` in cwd, stdout and stderr captured in files of a separate temporary
+// folder (so cwd holds only what the program writes); when signal_to_send is not 0 it is sent once
+// `started()` holds (or after 60 s) and then `delay` has passed
+CliResult RunCli(const std::vector<std::string>& args, const fs::path& cwd, int signal_to_send = 0,
+                 const std::function<bool()>& started = {},
+                 std::chrono::milliseconds delay = std::chrono::milliseconds(500)) {
+  const fs::path capture = TempDir("cli_capture");
+  const std::string out_file = (capture / "stdout").string(),
+                    err_file = (capture / "stderr").string();
+  std::vector<std::string> argv_s = {STRATOSAT_CLI};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  const pid_t pid = fork();
+  if (pid == 0) {
+    // child: only async-signal-safe calls until exec
+    const int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(127);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  CliResult r;
+  if (pid < 0) return r;
+  if (signal_to_send != 0) {
+    // wait (at most 60 s) for the run to start, then interrupt it
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    int status = 0;
+    while (!started() && std::chrono::steady_clock::now() < give_up &&
+           waitpid(pid, &status, WNOHANG) == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    std::this_thread::sleep_for(delay);
+    kill(pid, signal_to_send);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.term_signal = WTERMSIG(status);
+  r.out = ReadText(out_file);
+  r.err = ReadText(err_file);
+  fs::remove_all(capture);
+  return r;
+}
+
+// every file and folder below dir (relative paths), to see what a failed run left behind
+std::set<std::string> Tree(const fs::path& dir) {
+  std::set<std::string> t;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    t.insert(fs::relative(e.path(), dir).string());
+  }
+  return t;
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  if (pos == std::string::npos) {
+    ADD_FAILURE() << "text to replace not found: " << from;
+    return text;
+  }
+  return text.replace(pos, from.size(), to);
+}
+
+// the paper scenario cut to 10 s (a run that succeeds in well under a second)
+std::string ShortScenario() {
+  return Replace(PaperScenarioText(), "duration = 10000.0", "duration = 10.0");
+}
+
+std::string ParamsWith(const std::string& from, const std::string& to) {
+  return Replace(ReadText(kParamsPath), from, to);
+}
+
+void Write(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
+
+// "line N" of the first line of text holding `what` (1-based, as TOML messages count)
+std::string LineOf(const std::string& text, const std::string& what) {
+  const auto pos = text.find(what);
+  EXPECT_NE(pos, std::string::npos) << what;
+  return "line " + std::to_string(1 + std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
+// a scenario in dir using the parameter file dir/params.toml
+std::string ScenarioWithParams(const fs::path& dir, const std::string& params_text) {
+  Write(dir / "params.toml", params_text);
+  return WriteScenario(dir, Replace(ShortScenario(), kParamsPath, (dir / "params.toml").string()));
+}
+
+// the generated MJCF exported by the program itself into dir/name, then edited
+std::string ExportMjcf(const fs::path& dir, const std::string& name) {
+  const CliResult r = RunCli({"export-mjcf", "--out", (dir / name).string()}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return ReadText((dir / name).string());
+}
+
+// a scenario in dir running the MJCF file `mjcf` (relative to the scenario)
+std::string ScenarioWithMjcf(const fs::path& dir, const std::string& mjcf) {
+  return WriteScenario(dir, Replace(ShortScenario(), "# mjcf = ", "mjcf = \"" + mjcf + "\"  # "));
+}
+
+struct Invocation {
+  std::vector<std::string> args;
+  std::vector<std::string> expect;  // substrings stderr must hold
+};
+
+struct CliCase {
+  const char* name;
+  // prepares the case's folder (the program's working folder) and returns the command line
+  std::function<Invocation(const fs::path& dir)> setup;
+};
+
+std::vector<std::string> RunArgs(const std::string& scenario, const fs::path& dir) {
+  return {"run", scenario, "--no-progress", "--out", (dir / "out").string()};
+}
+
+const std::vector<CliCase>& Cases() {
+  static const std::vector<CliCase> cases = {
+      {"missing_scenario_file",
+       [](const fs::path& d) {
+         const std::string p = (d / "nothere.toml").string();
+         return Invocation{RunArgs(p, d), {p, "cannot open file"}};
+       }},
+      {"unreadable_scenario_file",
+       [](const fs::path& d) {
+         if (geteuid() == 0) {
+           // root reads a file whatever its mode: a folder in its place is unreadable as a file
+           const std::string p = (d / "folder.toml").string();
+           fs::create_directory(p);
+           return Invocation{RunArgs(p, d), {p, "is a folder"}};
+         }
+         const std::string p = WriteScenario(d, ShortScenario());
+         chmod(p.c_str(), 0);
+         return Invocation{RunArgs(p, d), {p, "cannot open file"}};
+       }},
+      {"scenario_syntax_error",
+       [](const fs::path& d) {
+         const std::string text = Replace(ShortScenario(), "dt = 0.1", "dt = = 0.1");
+         const std::string p = WriteScenario(d, text);
+         return Invocation{RunArgs(p, d), {p, LineOf(text, "dt = = 0.1"), "TOML syntax error"}};
+       }},
+      {"scenario_unknown_key",
+       [](const fs::path& d) {
+         const std::string p = WriteScenario(d, Replace(ShortScenario(), "dt = 0.1", "dtt = 0.1"));
+         return Invocation{RunArgs(p, d), {p, "simulation.dtt", "unknown key", "accepted: "}};
+       }},
+      {"scenario_nan",
+       [](const fs::path& d) {
+         const std::string text = Replace(ShortScenario(), "duration = 10.0", "duration = nan");
+         const std::string p = WriteScenario(d, text);
+         return Invocation{RunArgs(p, d),
+                           {p, "simulation.duration (" + LineOf(text, "duration = nan") + ")",
+                            "is NaN", "accepted: 0 <= duration <= 10000000 s"}};
+       }},
+      {"params_negative_mass",
+       [](const fs::path& d) {
+         const std::string s = ScenarioWithParams(d, ParamsWith("m_S = 90.0", "m_S = -90.0"));
+         return Invocation{RunArgs(s, d),
+                           {(d / "params.toml").string(), "sail.m_S", "out of range", "0 < m_S"}};
+       }},
+      {"params_zero_area",
+       [](const fs::path& d) {
+         const std::string s = ScenarioWithParams(d, ParamsWith("S_B = 6496.3", "S_B = 0.0"));
+         return Invocation{
+             RunArgs(s, d),
+             {(d / "params.toml").string(), "balloon.S_B", "out of range", "0 < S_B"}};
+       }},
+      {"params_tether_length_out_of_range",
+       [](const fs::path& d) {
+         const std::string s = ScenarioWithParams(d, ParamsWith("l = 15000.0", "l = 1e6"));
+         return Invocation{RunArgs(s, d),
+                           {(d / "params.toml").string(), "tether.l", "100 <= l <= 50000 m"}};
+       }},
+      {"output_folder_under_a_file",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(d, ShortScenario());
+         Write(d / "afile", "a regular file\n");
+         const std::string out = (d / "afile" / "out").string();
+         return Invocation{{"run", s, "--no-progress", "--out", out},
+                           {out, "cannot create output folder"}};
+       }},
+      {"output_folder_in_proc",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(d, ShortScenario());
+         const std::string out = "/proc/stratosat_cli_test/out";
+         return Invocation{{"run", s, "--no-progress", "--out", out},
+                           {out, "cannot create output folder"}};
+       }},
+      {"unknown_engine",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(d, ShortScenario());
+         auto args = RunArgs(s, d);
+         args.insert(args.end(), {"--engine", "bullet"});
+         return Invocation{args, {"--engine", "\"bullet\"", "accepted: mujoco, analytic"}};
+       }},
+      {"unknown_subcommand",
+       [](const fs::path&) {
+         return Invocation{{"frobnicate"}, {"subcommand", "\"frobnicate\"", "accepted: ", "run"}};
+       }},
+      {"unknown_option",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(d, ShortScenario());
+         auto args = RunArgs(s, d);
+         args.push_back("--bogus");
+         return Invocation{args, {"--bogus"}};
+       }},
+      {"missing_scenario_argument",
+       [](const fs::path&) {
+         return Invocation{{"run"}, {"scenario is required"}};
+       }},
+      {"mjcf_fails_to_load",
+       [](const fs::path& d) {
+         // a closing tag missing: MuJoCo's own XML message must reach the user, with the line of
+         // the element left open (<body>, line 3)
+         Write(d / "broken.xml",
+               "<mujoco>\n  <worldbody>\n    <body>\n  </worldbody>\n</mujoco>\n");
+         const std::string s = ScenarioWithMjcf(d, "broken.xml");
+         return Invocation{RunArgs(s, d),
+                           {(d / "broken.xml").string(), "MuJoCo could not load the model",
+                            "XML_ERROR_MISMATCHED_ELEMENT", "Line number=3"}};
+       }},
+      {"mjcf_file_missing",
+       [](const fs::path& d) {
+         const std::string s = ScenarioWithMjcf(d, "nothere.xml");
+         return Invocation{RunArgs(s, d),
+                           {s, "scenario.mjcf (" + LineOf(ReadText(s), "mjcf = ") + ")",
+                            (d / "nothere.xml").string(), "accepted: an MJCF file"}};
+       }},
+      {"mjcf_joint_renamed",
+       [](const fs::path& d) {
+         // the exported model with joint sail_yaw (and the actuator driving it) renamed: it loads,
+         // but its joints are not the ones the coordinate map expects
+         std::string xml = ExportMjcf(d, "exported.xml");
+         for (size_t p; (p = xml.find("\"sail_yaw\"")) != std::string::npos;) {
+           xml.replace(p, 10, "\"sail_spin\"");
+         }
+         Write(d / "renamed.xml", xml);
+         const std::string s = ScenarioWithMjcf(d, "renamed.xml");
+         return Invocation{RunArgs(s, d),
+                           {(d / "renamed.xml").string(), "joint sail_yaw", "missing",
+                            "accepted: a hinge joint named sail_yaw"}};
+       }},
+      {"initial_state_out_of_range",
+       [](const fs::path& d) {
+         const std::string s =
+             WriteScenario(d, Replace(ShortScenario(), "beta = 0.0", "beta = 1.5"));
+         return Invocation{RunArgs(s, d),
+                           {s, "initial.beta", "out of range", "-1 <= beta <= 1 rad"}};
+       }},
+      {"export_mjcf_bad_params",
+       [](const fs::path& d) {
+         Write(d / "params.toml", ParamsWith("m_T = 22.5", "m_T = 0.0"));
+         const std::string p = (d / "params.toml").string();
+         return Invocation{{"export-mjcf", "--params", p, "--out", (d / "out").string()},
+                           {p, "tether.m_T", "0 < m_T"}};
+       }},
+      {"validate_missing_params",
+       [](const fs::path& d) {
+         const std::string p = (d / "nothere.toml").string();
+         return Invocation{{"validate", "--params", p, "--out", (d / "out").string()},
+                           {p, "cannot open file"}};
+       }},
+  };
+  return cases;
+}
+
+// gtest prints a parameter in failure messages: the case's name rather than its bytes
+void PrintTo(const CliCase& c, std::ostream* os) { *os << c.name; }
+
+class CliBadInput : public ::testing::TestWithParam<CliCase> {};
+
+TEST_P(CliBadInput, ExitCode2ClearMessageNoOutput) {
+  const CliCase& c = GetParam();
+  const fs::path dir = TempDir("cli_bad");
+  const Invocation inv = c.setup(dir);
+  const std::set<std::string> before = Tree(dir);
+  const CliResult r = RunCli(inv.args, dir);
+  std::cout << "[" << c.name << "] " << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  for (const std::string& want : inv.expect) {
+    EXPECT_NE(r.err.find(want), std::string::npos) << "expected \"" << want << "\" in: " << r.err;
+  }
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  // nothing left behind: no output folder, no temporary file, nothing in the working folder
+  EXPECT_EQ(Tree(dir), before);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  chmod((dir / "scenario.toml").c_str(), 0644);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, CliBadInput, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<CliCase>& i) {
+                           return std::string(i.param.name);
+                         });
+
+TEST(CliTest, TableCoversTheIssue) {
+  // the issue asks for >= 12 command-line cases (and >= 30 across all the bad-input tables)
+  EXPECT_GE(Cases().size(), 12u);
+}
+
+// the controls of the table: the same set-ups, unbroken, succeed
+TEST(CliTest, ShortRunAndExportedMjcfSucceed) {
+  const fs::path dir = TempDir("cli_ok");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliResult r = RunCli(RunArgs(s, dir), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "out" / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "summary.json"));
+  // the exported MJCF, run as the scenario's mjcf, gives the same CSV as the generated one
+  ExportMjcf(dir, "exported.xml");
+  r = RunCli({"run", ScenarioWithMjcf(dir, "exported.xml"), "--no-progress", "--out",
+              (dir / "out_mjcf").string()},
+             dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadText((dir / "out" / "timeseries.csv").string()),
+            ReadText((dir / "out_mjcf" / "timeseries.csv").string()));
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, DivergedRunExitsWith3) {
+  // twice the buoyancy: the balloon leaves the 60 km bound after ~88 s (commands_test.cc)
+  const fs::path dir = TempDir("cli_diverge");
+  std::string params = ParamsWith("B = \"balance\"", "B = 88000.0");
+  Write(dir / "params.toml", params);
+  const std::string s =
+      WriteScenario(dir, Replace(PaperScenarioText(), kParamsPath, (dir / "params.toml").string()));
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("diverged at t ="), std::string::npos) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(ReadText((dir / "out" / "summary.json").string()));
+  EXPECT_EQ(j["status"], "diverged");
+  fs::remove_all(dir);
+}
+
+// a run 100 times longer than the paper's (1e7 steps) interrupted ~0.5 s after it began writing
+void CheckInterrupted(int sig) {
+  const fs::path dir = TempDir("cli_signal");
+  const std::string s = WriteScenario(
+      dir, Replace(PaperScenarioText(), "duration = 10000.0", "duration = 1000000.0"));
+  const fs::path out = dir / "out";
+  const auto t0 = std::chrono::steady_clock::now();
+  const CliResult r = RunCli(RunArgs(s, dir), dir, sig,
+                             [&] { return fs::is_directory(out) && !fs::is_empty(out); });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << strsignal(sig) << ": " << r.err << "ended after " << wall << " s\n";
+  EXPECT_EQ(r.term_signal, 0) << "killed by the signal instead of ending cleanly";
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+
+  std::set<std::string> files;
+  for (const auto& e : fs::directory_iterator(out)) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  const nlohmann::json j = nlohmann::json::parse(ReadText((out / "summary.json").string()));
+  EXPECT_EQ(j["status"], "interrupted");
+  EXPECT_FALSE(j["completed"].get<bool>());
+  // the rows so far: the header, at least the first row, every row complete (25 fields)
+  std::istringstream csv(ReadText((out / "timeseries.csv").string()));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(csv, l);) lines.push_back(l);
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_EQ(lines[0].substr(0, 4), "t_s,");
+  for (size_t i = 1; i < lines.size(); ++i) {
+    ASSERT_EQ(std::count(lines[i].begin(), lines[i].end(), ','), 24) << "row " << i;
+  }
+  // one row per second of simulated time, in order, ending well before the scenario's end
+  // (t = k dt with k a multiple of 10: one rounding of k * 0.1, relative 1e-15, from the integer)
+  const double t_last = std::stod(lines.back().substr(0, lines.back().find(',')));
+  EXPECT_NEAR(t_last, static_cast<double>(lines.size() - 2), 1e-12 * (1 + t_last));
+  EXPECT_LT(lines.size(), 1000000u);
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, SigintEndsRunCleanly) { CheckInterrupted(SIGINT); }
+
+TEST(CliTest, SigtermEndsRunCleanly) { CheckInterrupted(SIGTERM); }
+
+}  // namespace
+}  // namespace stratosat

@@ -1,0 +1,158 @@
+// Unit tests of the aerodynamic force law (src/aero.cc) in the paper frame (x east, y south, z
+// down).
+#include "model/aero.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+#include "model/params.h"
+
+namespace stratosat {
+namespace {
+
+// Table 1 parameters (models/params.toml)
+Params TestParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
+
+// same-state comparisons of a few floating-point operations: a few eps, relative
+constexpr double kRelTol = 1e-14;
+
+double Norm2(const Vec3& v) { return std::hypot(v[0], v[1]); }
+
+TEST(AeroTest, BalloonDragDirectionAndMagnitude) {
+  const Params p = TestParams();
+  // balloon moving (10, 4) m/s in a 30 m/s east wind: air-relative (u, w) = (-20, 4) m/s
+  const AeroLoads f = ComputeAero(p, {10.0, 4.0, 0.0}, {5.0, 0.0, 0.0}, 0.0, 0.0);
+  // hand value: |A_B| = 1/2 rho_B S_B C_Bx (u^2 + w^2) = 0.5 * 0.00846 * 6496.3 * 0.5 * 416 N
+  const double magnitude = 5715.704592;
+  EXPECT_NEAR(Norm2(f.A_B), magnitude, kRelTol * magnitude);
+  // direction: opposite to the air-relative velocity, (20, -4)/|.|
+  const double V_B = std::sqrt(416.0);
+  EXPECT_NEAR(f.A_B[0], magnitude * 20.0 / V_B, kRelTol * magnitude);
+  EXPECT_NEAR(f.A_B[1], magnitude * -4.0 / V_B, kRelTol * magnitude);
+  EXPECT_EQ(f.A_B[2], 0.0);  // horizontal only (Assumption 5)
+  std::cout << "balloon drag |A_B| = " << Norm2(f.A_B) << " N (hand " << magnitude << ")\n";
+}
+
+TEST(AeroTest, BalloonDragZeroAtWindSpeed) {
+  const Params p = TestParams();
+  const AeroLoads f = ComputeAero(p, {p.V35, 0.0, 3.0}, {p.V20, 0.0, 0.0}, 0.0, 0.0);
+  EXPECT_EQ(f.A_B[0], 0.0);
+  EXPECT_EQ(f.A_B[1], 0.0);
+}
+
+TEST(AeroTest, SailDynamicPressureHandValue) {
+  const Params p = TestParams();
+  // sail point moving (10, 2) m/s in a 5 m/s east wind: (a, b) = (5, 2), V_S^2 = 29
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.0, 0.0);
+  EXPECT_NEAR(f.a, 5.0, kRelTol * 5.0);
+  EXPECT_NEAR(f.b, 2.0, kRelTol * 2.0);
+  EXPECT_NEAR(f.V_S, std::sqrt(29.0), kRelTol * 5.4);
+  // Q_S = 1/2 rho_S V_S^2 = 0.5 * 0.00846 * 29 Pa = 0.12267 Pa
+  EXPECT_NEAR(f.Q_S, 0.12267, kRelTol * 0.12267);
+  std::cout << "Q_S = " << f.Q_S << " Pa (hand 0.12267)\n";
+}
+
+TEST(AeroTest, SailSideslipSignAndForceDirection) {
+  const Params p = TestParams();
+  // sail moving east faster than the air, with a southward component (b > 0), psi = 0
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.0, 0.0);
+  EXPECT_GT(f.beta_S, 0.0);
+  EXPECT_NEAR(f.beta_S, std::atan2(2.0, 5.0), kRelTol);
+  // A_S points north (-y) and opposes the sideslip: perpendicular to the airflow (a, b)
+  EXPECT_LT(f.A_S[1], 0.0);
+  const double along_flow = (f.A_S[0] * f.a + f.A_S[1] * f.b) / f.V_S;
+  EXPECT_NEAR(along_flow, 0.0, kRelTol * Norm2(f.A_S));
+  // |A_S| = Q_S S_S C_SC beta_S (hand: 0.12267 * 6.05 * 2 pi * atan2(2, 5))
+  const double magnitude = 0.12267 * 6.05 * 2.0 * M_PI * std::atan2(2.0, 5.0);
+  EXPECT_NEAR(Norm2(f.A_S), magnitude, 1e-13 * magnitude);
+  EXPECT_EQ(f.A_S[2], 0.0);
+  std::cout << "beta_S = " << f.beta_S << " rad, A_S = (" << f.A_S[0] << ", " << f.A_S[1]
+            << ") N\n";
+}
+
+TEST(AeroTest, SideslipRelativeToSailAxis) {
+  const Params p = TestParams();
+  // the same airflow seen from a sail yawed by psi: beta_S = atan2(b, a) - psi
+  const double psi = 0.2;
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, psi, 0.0);
+  EXPECT_NEAR(f.beta_S, std::atan2(2.0, 5.0) - psi, kRelTol);
+}
+
+TEST(AeroTest, RudderForceZeroAtZeroIncidence) {
+  const Params p = TestParams();
+  const AeroLoads f0 = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.1, 0.0);
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.1, -f0.beta_S);
+  EXPECT_EQ(f.A_R[0], 0.0);
+  EXPECT_EQ(f.A_R[1], 0.0);
+  // the per-unit-incidence coefficients stay: |(A_R1, A_R2)| = Q_S S_R C_RC
+  EXPECT_NEAR(std::hypot(f.A_R1, f.A_R2), f.Q_S * p.S_R * p.C_RC, kRelTol * f.Q_S * p.S_R * p.C_RC);
+}
+
+TEST(AeroTest, RudderForceIsPerUnitTimesIncidence) {
+  const Params p = TestParams();
+  const double delta = 0.07;
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, -3.0, 0.0}, -0.3, delta);
+  const double inc = delta + f.beta_S;
+  EXPECT_NEAR(f.A_R[0], f.A_R1 * inc, kRelTol * std::abs(f.A_R1));
+  EXPECT_NEAR(f.A_R[1], f.A_R2 * inc, kRelTol * std::abs(f.A_R2));
+  // rudder and sail forces are parallel (same direction law [sin(psi + beta_S), -cos(psi +
+  // beta_S)])
+  const double cross = f.A_R1 * f.A_S[1] - f.A_R2 * f.A_S[0];
+  EXPECT_NEAR(cross, 0.0, kRelTol * std::hypot(f.A_R1, f.A_R2) * Norm2(f.A_S));
+  EXPECT_EQ(f.A_R[2], 0.0);
+}
+
+TEST(AeroTest, SideslipWrapsToMinusPiPi) {
+  const Params p = TestParams();
+  const Vec3 v_S = {10.0, 2.0, 0.0};
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, v_S, 0.1, 0.0);
+  // psi and psi + 2 pi k give the same beta_S (a few eps of 2 pi k from the subtraction)
+  for (int k : {-3, -1, 1, 4}) {
+    const AeroLoads g = ComputeAero(p, {0.0, 0.0, 0.0}, v_S, 0.1 + 2.0 * M_PI * k, 0.0);
+    EXPECT_NEAR(g.beta_S, f.beta_S, 1e-13);
+  }
+  // flow angle near +pi, sail yawed near -pi: the raw difference 2.9 - (-3.0) = 5.9 wraps to 5.9 -
+  // 2 pi
+  const double flow = 2.9;
+  const Vec3 v_flow = {p.V20 + std::cos(flow), std::sin(flow), 0.0};
+  const AeroLoads h = ComputeAero(p, {0.0, 0.0, 0.0}, v_flow, -3.0, 0.0);
+  EXPECT_NEAR(h.beta_S, 5.9 - 2.0 * M_PI, 1e-13);
+  EXPECT_GE(h.beta_S, -M_PI);
+  EXPECT_LT(h.beta_S, M_PI);
+}
+
+TEST(AeroTest, ZeroAirspeedGivesNoSailForce) {
+  const Params p = TestParams();
+  const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {p.V20, 0.0, 0.0}, 0.4, 0.1);
+  EXPECT_EQ(f.V_S, 0.0);
+  EXPECT_EQ(f.beta_S, 0.0);
+  EXPECT_EQ(f.A_S[0], 0.0);
+  EXPECT_EQ(f.A_S[1], 0.0);
+  EXPECT_EQ(f.A_R[0], 0.0);
+  EXPECT_EQ(f.A_R[1], 0.0);
+}
+
+TEST(AeroTest, SailOffsetRotation) {
+  // psi = 0: the sail axis x_S is east
+  const Vec3 r0 = SailOffset(0.0, -0.686, 0.3);
+  EXPECT_EQ(r0[0], -0.686);
+  EXPECT_EQ(r0[1], 0.0);
+  EXPECT_EQ(r0[2], 0.3);
+  // psi = pi/2 turns x_S from east to south (+y of the paper frame); z is untouched
+  const Vec3 r1 = SailOffset(M_PI / 2, 2.0, 0.5);
+  EXPECT_NEAR(r1[0], 0.0, 1e-15);  // cos(pi/2) in double is 6e-17
+  EXPECT_NEAR(r1[1], 2.0, 1e-15);
+  EXPECT_EQ(r1[2], 0.5);
+  // general psi: R_z(psi) [x, 0, z] = (x cos psi, x sin psi, z), length preserved
+  const double psi = 0.3, x = -3.43;
+  const Vec3 r2 = SailOffset(psi, x, 0.0);
+  EXPECT_NEAR(r2[0], x * std::cos(psi), 1e-15);
+  EXPECT_NEAR(r2[1], x * std::sin(psi), 1e-15);
+  EXPECT_NEAR(std::hypot(r2[0], r2[1]), std::abs(x), 1e-14);
+}
+
+}  // namespace
+}  // namespace stratosat

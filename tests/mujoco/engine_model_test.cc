@@ -1,0 +1,234 @@
+// Tests of the model check and coordinate map (src/engine_model.cc) and of EngineSim's loading
+// errors.
+//
+// ResolveModel must accept the generated model and reject any MJCF that differs in a way the
+// physics code depends on, naming the element at fault. Each bad model is the generated MJCF with
+// one string replaced, so it differs from a known-good model in exactly one place.
+#include "mujoco/engine_model.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "io/input_error.h"
+#include "model/params.h"
+#include "mujoco/engine_sim.h"
+#include "mujoco/mjcf_builder.h"
+#include "support/text_mutation.h"
+
+namespace stratosat {
+namespace {
+
+Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+
+// a uniquely named temporary file holding `text`, removed when the object goes
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    std::random_device rd;
+    path_ = (std::filesystem::temp_directory_path() /
+             ("stratosat_engine_model_test_" + std::to_string(rd()) + ".xml"))
+                .string();
+    std::ofstream out(path_, std::ios::binary);
+    out << text;
+  }
+  ~TempFile() { std::filesystem::remove(path_); }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// the text without the block from `begin` to the end of `end` (both included)
+std::string RemoveBlock(const std::string& text, const std::string& begin, const std::string& end) {
+  const size_t a = text.find(begin);
+  const size_t b = a == std::string::npos ? a : text.find(end, a);
+  EXPECT_NE(b, std::string::npos) << "block not found: " << begin << " ... " << end;
+  if (b == std::string::npos) return text;
+  std::string out = text;
+  out.erase(a, b + end.size() - a);
+  return out;
+}
+
+ModelPtr LoadFile(const std::string& path, std::string* err) {
+  char buf[1024] = "";
+  ModelPtr m(mj_loadXML(path.c_str(), nullptr, buf, sizeof buf));
+  if (err) *err = buf;
+  return m;
+}
+
+TEST(EngineModelTest, AcceptsGeneratedModel) {
+  const TempFile f(BuildMjcf(TableParams()));
+  std::string err;
+  const ModelPtr m = LoadFile(f.path(), &err);
+  ASSERT_TRUE(m) << err;
+  EngineIndex idx;
+  ASSERT_NO_THROW(idx = ResolveModel(m.get(), f.path()));
+  EXPECT_EQ(idx.body_balloon, 1);
+  EXPECT_EQ(idx.body_tether, 2);
+  EXPECT_EQ(idx.body_sail_gimbal, 3);
+  EXPECT_EQ(idx.body_sail, 4);
+  const int paper_dof[6] = {0, 1, 2, 3, 4, 7};  // x y z alpha beta psi among the 8 dofs
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(idx.paper_dof[i], paper_dof[i]) << i;
+  for (int j = 0; j < 8; ++j) {
+    EXPECT_EQ(idx.qpos[j], j);
+    EXPECT_EQ(idx.dof[j], j);
+  }
+  EXPECT_EQ(idx.actuator_rudder, 0);
+  // the committed file too
+  const ModelPtr c = LoadFile(std::string(STRATOSAT_MODELS_DIR) + "/stratosat.xml", &err);
+  ASSERT_TRUE(c) << err;
+  EXPECT_NO_THROW(ResolveModel(c.get(), "models/stratosat.xml"));
+}
+
+struct BadModel {
+  const char* name;
+  std::string xml;
+  std::string element;  // what the message must name
+};
+
+TEST(EngineModelTest, RejectsModelsThatDifferFromTheExpectedStructure) {
+  const Params p = TableParams();
+  const std::string good = BuildMjcf(p);
+  const std::vector<BadModel> cases = {
+      // renamed (and the actuator with it, so MuJoCo still compiles): 8 joints, none sail_yaw
+      {"joint sail_yaw missing (renamed)",
+       ReplaceOnce(ReplaceOnce(good, "name=\"sail_yaw\"", "name=\"sail_spin\""),
+                   "joint=\"sail_yaw\"", "joint=\"sail_spin\""),
+       "joint sail_yaw"},
+      // deleted (the actuator moved to another joint, the 8-joint keyframe dropped): 7 joints;
+      // the message lists sail_yaw among the expected joints
+      {"joint sail_yaw missing (deleted)",
+       RemoveBlock(ReplaceOnce(ReplaceOnce(good,
+                                           "<joint name=\"sail_yaw\" type=\"hinge\" "
+                                           "axis=\"0 -0 -1\"/>",
+                                           ""),
+                               "joint=\"sail_yaw\"", "joint=\"sail_level_alpha\""),
+                   "  <keyframe>", "</keyframe>\n"),
+       "sail_yaw"},
+      {"joint of wrong type",
+       ReplaceOnce(good, "name=\"sail_yaw\" type=\"hinge\"", "name=\"sail_yaw\" type=\"slide\""),
+       "joint sail_yaw"},
+      {"joint with wrong axis",
+       ReplaceOnce(good, "name=\"tether_alpha\" type=\"hinge\" axis=\"0 1 -0\"",
+                   "name=\"tether_alpha\" type=\"hinge\" axis=\"1 0 0\""),
+       "joint tether_alpha axis"},
+      {"world gravity on", ReplaceOnce(good, "gravity=\"0 0 0\"", "gravity=\"0 0 -9.81\""),
+       "option gravity"},
+      {"no equality constraints", RemoveBlock(good, "  <equality>", "</equality>\n"), "equality"},
+      {"level constraint with the wrong sign",
+       ReplaceOnce(good, "joint2=\"tether_beta\" polycoef=\"0 1 0 0 0\"",
+                   "joint2=\"tether_beta\" polycoef=\"0 -1 0 0 0\""),
+       "equality"},
+      {"no nuserdata", ReplaceOnce(good, "  <size nuserdata=\"1\"/>\n", ""), "size nuserdata"},
+      {"no rudder actuator", RemoveBlock(good, "  <actuator>", "</actuator>\n"), "actuator rudder"},
+  };
+  for (const BadModel& c : cases) {
+    SCOPED_TRACE(c.name);
+    ASSERT_NE(c.xml, good);
+    const TempFile f(c.xml);
+    std::string err;
+    const ModelPtr m = LoadFile(f.path(), &err);
+    ASSERT_TRUE(m) << "the variant must still compile in MuJoCo: " << err;
+    try {
+      ResolveModel(m.get(), f.path());
+      ADD_FAILURE() << c.name << ": accepted";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      std::cout << "[" << c.name << "] " << msg << "\n";
+      EXPECT_NE(msg.find(f.path()), std::string::npos) << msg;
+      EXPECT_NE(msg.find(c.element), std::string::npos)
+          << "expected " << c.element << " in " << msg;
+    }
+    // EngineSim gives the same error for the same file (and frees the model: run under ASan to see)
+    try {
+      EngineSim sim(p, 0.1, f.path());
+      ADD_FAILURE() << c.name << ": EngineSim accepted it";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.element), std::string::npos) << e.what();
+    }
+  }
+}
+
+// EngineSim must pass MuJoCo's own message on: that is what tells the user what is wrong
+void ExpectMuJoCoMessage(const std::string& path) {
+  std::string mujoco_err;
+  const ModelPtr m = LoadFile(path, &mujoco_err);
+  ASSERT_FALSE(m);
+  ASSERT_FALSE(mujoco_err.empty());
+  try {
+    EngineSim sim(TableParams(), 0.1, path);
+    ADD_FAILURE() << "no InputError for " << path;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    std::cout << msg << "\n";
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(mujoco_err), std::string::npos)
+        << "MuJoCo said: " << mujoco_err << "\nInputError: " << msg;
+  }
+}
+
+TEST(EngineModelTest, EngineSimReportsMissingFile) {
+  std::random_device rd;
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("stratosat_no_such_model_" + std::to_string(rd()) + ".xml"))
+                               .string();
+  ASSERT_FALSE(std::filesystem::exists(path));
+  ExpectMuJoCoMessage(path);
+}
+
+TEST(EngineModelTest, EngineSimReportsParseError) {
+  std::string xml = BuildMjcf(TableParams());
+  xml = ReplaceOnce(xml, "  </worldbody>\n", "");  // unbalanced XML
+  const TempFile f(xml);
+  ExpectMuJoCoMessage(f.path());
+}
+
+TEST(EngineModelTest, EngineSimRejectsBadTimestep) {
+  for (double dt : {0.0, -0.1, std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::quiet_NaN()}) {
+    EXPECT_THROW(EngineSim(TableParams(), dt), InputError) << dt;
+  }
+}
+
+TEST(EngineModelTest, PaperToEngineMapStructure) {
+  const TempFile f(BuildMjcf(TableParams()));
+  const ModelPtr m = LoadFile(f.path(), nullptr);
+  ASSERT_TRUE(m);
+  const EngineIndex idx = ResolveModel(m.get(), f.path());
+  const Mat86 G = PaperToEngineMap(idx);
+  // one 1 per MuJoCo dof (each MuJoCo velocity is one paper velocity), all other entries 0
+  for (int r = 0; r < 8; ++r) {
+    EXPECT_EQ(G.row(r).sum(), 1.0) << r;
+    EXPECT_EQ(G.row(r).cwiseAbs().maxCoeff(), 1.0) << r;
+  }
+  // G^T G = diag(1, 1, 1, 2, 2, 1): alpha and beta each drive two MuJoCo dofs (the tether hinge and
+  // its level hinge), x, y, z and psi one each; exact integers
+  Mat6 want = Mat6::Zero();
+  want.diagonal() << 1, 1, 1, 2, 2, 1;
+  const Mat6 GtG = G.transpose() * G;
+  std::cout << "G^T G =\n" << GtG << "\n";
+  EXPECT_EQ(GtG, want);
+  // the level hinges: dof 5 follows beta, dof 6 follows alpha (mjcf_builder.h)
+  EXPECT_EQ(G(5, kBeta), 1.0);
+  EXPECT_EQ(G(6, kAlpha), 1.0);
+  EXPECT_EQ(G(7, kPsi), 1.0);
+}
+
+}  // namespace
+}  // namespace stratosat

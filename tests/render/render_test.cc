@@ -1,0 +1,317 @@
+// Tests of the headless renderer and the MP4 encoder (src/render/): frames render without a
+// display, show what they should where the camera projects it, and encode to a video ffprobe can
+// read.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "model/params.h"
+#include "mujoco/engine_sim.h"
+#include "mujoco/mjcf_builder.h"
+#include "render/frame_renderer.h"
+#include "render/render_run.h"
+#include "render/video_encoder.h"
+
+namespace stratosat {
+namespace {
+
+namespace fs = std::filesystem;
+
+Params TestParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
+
+// the paper's initial state (Sec. 4), tilted by 0.01 rad (paper frame, z down: 35 km altitude)
+State PaperStart() {
+  State s;
+  s.q << 0.0, 1000.0, -35000.0, 0.01, 0.01, 0.0;
+  s.qd << 30.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+  return s;
+}
+
+Overlay OverlayOf(EngineSim& sim) {
+  const State s = sim.GetState();
+  Overlay o;
+  o.t = sim.time();
+  o.y = s.q[kY];
+  o.y_d = 1000.0;
+  o.delta = sim.Delta();
+  o.psi = s.q[kPsi];
+  return o;
+}
+
+// a fresh folder under the test temp dir
+std::string TempDir() {
+  std::string pattern = (fs::path(testing::TempDir()) / "render_test_XXXXXX").string();
+  char* dir = mkdtemp(pattern.data());
+  EXPECT_NE(dir, nullptr);
+  return dir ? dir : "";
+}
+
+struct Rgb {
+  int r, g, b;
+};
+
+Rgb Pixel(const std::vector<unsigned char>& img, int width, int col, int row) {
+  const size_t i = (static_cast<size_t>(row) * width + col) * 3;
+  return {img[i], img[i + 1], img[i + 2]};
+}
+
+// the balloon marker's gold (1, 0.82, 0.2), shaded: red and green well above blue
+bool IsGold(const Rgb& p) { return p.r > 150 && p.g > 110 && p.b < 0.6 * p.r; }
+// the drawn rudder's red (0.9, 0.08, 0.08), shaded
+bool IsRed(const Rgb& p) { return p.r > 100 && p.g < 0.45 * p.r && p.b < 0.45 * p.r; }
+
+// is there a pixel with property `is` within `radius` pixels of (col, row)?
+template <typename Pred>
+bool FoundNear(const std::vector<unsigned char>& img, int w, int h, double col, double row,
+               int radius, Pred is) {
+  for (int r = static_cast<int>(row) - radius; r <= static_cast<int>(row) + radius; ++r) {
+    for (int c = static_cast<int>(col) - radius; c <= static_cast<int>(col) + radius; ++c) {
+      if (r >= 0 && r < h && c >= 0 && c < w && is(Pixel(img, w, c, r))) return true;
+    }
+  }
+  return false;
+}
+
+// runs a shell command, returns its standard output (exit status in *status)
+std::string Run(const std::string& cmd, int* status) {
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) {
+    *status = -1;
+    return out;
+  }
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  *status = pclose(p);
+  return out;
+}
+
+// ffprobe's frame count and size of the first video stream; false if it cannot read the file
+bool Probe(const std::string& path, int* frames, int* width, int* height) {
+  int status = 0;
+  const std::string out =
+      Run("ffprobe -v error -count_frames -select_streams v:0 "
+          "-show_entries stream=nb_read_frames,width,height -of csv=p=0 '" +
+              path + "'",
+          &status);
+  // csv fields in ffprobe's stream order: width, height, nb_read_frames
+  return status == 0 && std::sscanf(out.c_str(), "%d,%d,%d", width, height, frames) == 3;
+}
+
+class RenderTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    // headless: no X display may be needed
+    unsetenv("DISPLAY");
+    if (FindProgram("ffmpeg").empty() || FindProgram("ffprobe").empty()) have_ffmpeg_ = false;
+  }
+  bool have_ffmpeg_ = true;
+};
+
+TEST_F(RenderTest, FramesShowBalloonMarkerSkyAndGround) {
+  const Params p = TestParams();
+  EngineSim sim(p, 0.1);
+  sim.SetState(PaperStart());
+  sim.SetDelta(0.01);
+  constexpr int kW = 640, kH = 360;
+  FrameRenderer r(sim.model(), kW, kH);
+  std::vector<unsigned char> img;
+  for (int frame = 0; frame < 3; ++frame) {
+    for (int k = 0; k < 100; ++k) sim.Step();
+    r.Render(sim.data(), OverlayOf(sim), img);
+    ASSERT_EQ(img.size(), static_cast<size_t>(kW) * kH * 3);
+
+    // not blank: many distinct colours
+    std::set<int> colours;
+    for (size_t i = 0; i < img.size(); i += 3 * 7) {
+      colours.insert(img[i] << 16 | img[i + 1] << 8 | img[i + 2]);
+    }
+    EXPECT_GT(colours.size(), 50u) << "frame " << frame;
+
+    // the balloon marker where the overview camera projects the balloon, and not far from it
+    const int b = mj_name2id(sim.model(), mjOBJ_BODY, mjcf_names::kBalloon);
+    const double* pb = sim.data()->xpos + 3 * b;
+    double col = 0, row = 0;
+    ASSERT_TRUE(r.Project(FrameRenderer::kOverview, pb, &col, &row));
+    EXPECT_TRUE(FoundNear(img, kW, kH, col, row, 2, IsGold))
+        << "no balloon marker near pixel (" << col << ", " << row << ") in frame " << frame;
+    EXPECT_FALSE(FoundNear(img, kW, kH, col, row + 60, 2, IsGold));
+    std::printf("frame %d: balloon marker at pixel (%.1f, %.1f)\n", frame, col, row);
+
+    // sky (a point 40 km above the balloon) and ground (60 km ahead of the camera, on the ground)
+    const double sky_W[3] = {pb[0], pb[1], pb[2] + 40e3};
+    double sc = 0, sr = 0;
+    bool sky_in_view = r.Project(FrameRenderer::kOverview, sky_W, &sc, &sr);
+    if (!sky_in_view) {  // above the frame: the top row, at the balloon's column
+      sc = col;
+      sr = 0.25 * row;
+    }
+    const double az = 60.0 * M_PI / 180.0;  // FrameStyle's overview azimuth
+    const double ground_W[3] = {pb[0] + 60e3 * std::cos(az), pb[1] + 60e3 * std::sin(az), 0.0};
+    double gc = 0, gr = 0;
+    ASSERT_TRUE(r.Project(FrameRenderer::kOverview, ground_W, &gc, &gr));
+    const Rgb sky = Pixel(img, kW, static_cast<int>(sc) + 8, static_cast<int>(sr));
+    const Rgb ground = Pixel(img, kW, static_cast<int>(gc) + 8, static_cast<int>(gr));
+    std::printf("sky (%d, %d, %d) at (%.0f, %.0f), ground (%d, %d, %d) at (%.0f, %.0f)\n", sky.r,
+                sky.g, sky.b, sc, sr, ground.r, ground.g, ground.b, gc, gr);
+    EXPECT_GT(sky.b, sky.r + 20) << "the sky is blue";
+    EXPECT_GE(ground.g + 10, ground.b) << "the ground is green-grey, not sky blue";
+    EXPECT_GT(std::abs(sky.r - ground.r) + std::abs(sky.g - ground.g) + std::abs(sky.b - ground.b),
+              40);
+  }
+}
+
+TEST_F(RenderTest, TexturedStyleRenders) {
+  // the model's skybox and checker ground instead of the untextured defaults
+  const Params p = TestParams();
+  EngineSim sim(p, 0.1);
+  sim.SetState(PaperStart());
+  FrameStyle style;
+  style.textures = true;
+  constexpr int kW = 640, kH = 360;
+  FrameRenderer r(sim.model(), kW, kH, style);
+  std::vector<unsigned char> img;
+  r.Render(sim.data(), OverlayOf(sim), img);
+  const int b = mj_name2id(sim.model(), mjOBJ_BODY, mjcf_names::kBalloon);
+  double col = 0, row = 0;
+  ASSERT_TRUE(r.Project(FrameRenderer::kOverview, sim.data()->xpos + 3 * b, &col, &row));
+  EXPECT_TRUE(FoundNear(img, kW, kH, col, row, 2, IsGold));
+}
+
+TEST_F(RenderTest, RudderVisiblyDeflects) {
+  const Params p = TestParams();
+  EngineSim sim(p, 0.1);
+  sim.SetState(PaperStart());
+  constexpr int kW = 640, kH = 360;
+  FrameRenderer r(sim.model(), kW, kH);
+  // centroid of the drawn rudder's red pixels in the sail inset, for delta = -0.1 and +0.1 rad
+  double centroid[2][2] = {};
+  const double deltas[2] = {-0.1, 0.1};
+  for (int k = 0; k < 2; ++k) {
+    Overlay o = OverlayOf(sim);
+    o.delta = deltas[k];
+    std::vector<unsigned char> img;
+    r.Render(sim.data(), o, img);
+    const int g = mj_name2id(sim.model(), mjOBJ_GEOM, "rudder");
+    double col = 0, row = 0;
+    ASSERT_TRUE(r.Project(FrameRenderer::kSail, sim.data()->geom_xpos + 3 * g, &col, &row));
+    double n = 0, sc = 0, sr = 0;
+    for (int rr = static_cast<int>(row) - 40; rr <= static_cast<int>(row) + 40; ++rr) {
+      for (int cc = static_cast<int>(col) - 40; cc <= static_cast<int>(col) + 40; ++cc) {
+        if (rr < 0 || rr >= kH || cc < 0 || cc >= kW || !IsRed(Pixel(img, kW, cc, rr))) continue;
+        n += 1;
+        sc += cc;
+        sr += rr;
+      }
+    }
+    ASSERT_GT(n, 20) << "no drawn rudder near its hinge for delta = " << deltas[k];
+    centroid[k][0] = sc / n;
+    centroid[k][1] = sr / n;
+  }
+  // 2 x 0.5 rad drawn (gain 5) moves the rudder's centre by about 0.5 m, dozens of pixels
+  const double moved = std::hypot(centroid[1][0] - centroid[0][0], centroid[1][1] - centroid[0][1]);
+  std::printf("rudder centroid moved %.1f pixels between delta = -0.1 and +0.1 rad\n", moved);
+  EXPECT_GT(moved, 5.0);
+}
+
+TEST_F(RenderTest, EncodesShortMp4) {
+  if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const std::string dir = TempDir();
+  const std::string out = dir + "/short.mp4";
+  const Params p = TestParams();
+  EngineSim sim(p, 0.1);
+  sim.SetState(PaperStart());
+  sim.SetDelta(0.01);
+  constexpr int kW = 320, kH = 240, kFrames = 10;
+  FrameRenderer r(sim.model(), kW, kH);
+  VideoEncoder enc(out, kW, kH, 30);
+  std::vector<unsigned char> img;
+  for (int i = 0; i < kFrames; ++i) {
+    for (int k = 0; k < 50; ++k) sim.Step();
+    r.Render(sim.data(), OverlayOf(sim), img);
+    enc.WriteFrame(img.data());
+  }
+  EXPECT_FALSE(fs::exists(out)) << "the video appears only when complete";
+  enc.Close();
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(enc.temp_path()));
+  int frames = 0, w = 0, h = 0;
+  ASSERT_TRUE(Probe(out, &frames, &w, &h));
+  EXPECT_EQ(frames, kFrames);
+  EXPECT_EQ(w, kW);
+  EXPECT_EQ(h, kH);
+}
+
+TEST_F(RenderTest, FailedEncodeLeavesNoFile) {
+  if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  // ffmpeg cannot create a file in a folder that does not exist
+  const std::string out = TempDir() + "/no/such/folder/video.mp4";
+  std::vector<unsigned char> img(64 * 64 * 3, 128);
+  EXPECT_THROW(
+      {
+        VideoEncoder enc(out, 64, 64, 30);
+        for (int i = 0; i < 200; ++i) enc.WriteFrame(img.data());
+        enc.Close();
+      },
+      std::runtime_error);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(fs::path(out).replace_extension(".tmp.mp4")));
+}
+
+TEST_F(RenderTest, EncoderRejectsOddSize) {
+  EXPECT_THROW(VideoEncoder("x.mp4", 321, 240, 30), std::runtime_error);
+  EXPECT_THROW(VideoEncoder("x.mp4", 320, 240, 0), std::runtime_error);
+}
+
+TEST_F(RenderTest, RenderRunSamplesSimulatedTime) {
+  if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const Params p = TestParams();
+  EngineSim sim(p, 0.1);
+  sim.SetState(PaperStart());
+  sim.SetDelta(0.01);
+  RenderOptions o;
+  o.out = TempDir() + "/sub/run.mp4";  // the folder is created
+  o.width = 320;
+  o.height = 240;
+  o.fps = 10;
+  o.speed = 50;  // 5 s of simulated time per frame
+  o.progress = false;
+  std::vector<double> times;
+  o.on_frame = [&](int k, double t, const std::vector<unsigned char>& rgb) {
+    EXPECT_EQ(k, static_cast<int>(times.size()));
+    EXPECT_EQ(rgb.size(), 320u * 240u * 3u);
+    times.push_back(t);
+  };
+  auto advance = [](EngineSim& e, double t) {
+    while (e.time() < t - 0.05) e.Step();
+  };
+  const RenderStats st = RenderRun(sim, advance, OverlayOf, 100.0, o);
+  // 100 s at 5 s per frame: frames at t = 0, 5, ..., 95
+  EXPECT_EQ(st.frames, 20);
+  ASSERT_EQ(times.size(), 20u);
+  for (size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], 5.0 * k, 1e-9);
+  int frames = 0, w = 0, h = 0;
+  ASSERT_TRUE(Probe(o.out, &frames, &w, &h));
+  EXPECT_EQ(frames, 20);
+  EXPECT_EQ(w, 320);
+  EXPECT_EQ(h, 240);
+}
+
+TEST(RenderRunTest, ParseSize) {
+  int w = 0, h = 0;
+  ParseSize("1280x720", &w, &h);
+  EXPECT_EQ(w, 1280);
+  EXPECT_EQ(h, 720);
+  for (const char* bad : {"1280", "1280x", "x720", "1281x720", "1280x720x3", "8x8", "1280*720"}) {
+    EXPECT_THROW(ParseSize(bad, &w, &h), std::runtime_error) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace stratosat
