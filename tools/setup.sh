@@ -25,6 +25,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# STRATOSAT_SKIP_BUILD=1: install only (.ci/run uses it for the formatting check's clang-format)
+[ -z "${STRATOSAT_SKIP_BUILD:-}" ] || exit 0
 build_dir="${STRATOSAT_BUILD_DIR:-build}"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSTRATOSAT_WERROR=ON ${STRATOSAT_CMAKE_ARGS:-} >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"
