@@ -1,7 +1,7 @@
 // libFuzzer target of the parameter and scenario parsers (issue 5). Build with fuzz/build.sh, run
 //   build-fuzz/fuzz/params_scenario_fuzzer fuzz/corpus -max_total_time=60
 // Inputs that crashed it once are kept in fuzz/regressions/ and replayed by
-// tests/fuzz_regression_test.cc in every build.
+// tests/io/fuzz_regression_test.cc in every build.
 #include <cstddef>
 #include <cstdint>
 #include <string>

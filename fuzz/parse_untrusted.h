@@ -1,7 +1,7 @@
 // What the fuzzer exercises, in one function shared by the libFuzzer target
-// (fuzz/params_scenario_fuzzer.cc) and the regression test (tests/fuzz_regression_test.cc): any
-// text read as a parameter file and as a scenario file. Rejecting it with InputError is the only
-// accepted failure; any other exception, a crash, a hang or undefined behaviour is a bug.
+// (fuzz/params_scenario_fuzzer.cc) and the regression test (tests/io/fuzz_regression_test.cc):
+// any text read as a parameter file and as a scenario file. Rejecting it with InputError is the
+// only accepted failure; any other exception, a crash, a hang or undefined behaviour is a bug.
 #ifndef STRATOSAT_FUZZ_PARSE_UNTRUSTED_H_
 #define STRATOSAT_FUZZ_PARSE_UNTRUSTED_H_
 

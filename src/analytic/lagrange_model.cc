@@ -9,8 +9,8 @@
 //   r_T = r_B + (l/2) e (tether midpoint), r_S = r_B + l e (sail point O_S),
 //   u = e' = e_a a' + e_b b', r_T' = r_B' + (l/2) u, r_S' = r_B' + l u, |u|^2 = cb^2 a'^2 + b'^2.
 //
-// Kinetic energy (sail stays upright and only yaws, so its centre of mass r_S + (0, 0, z_OC) moves
-// with r_S'):
+// Kinetic energy (the sail stays upright and only yaws, so its centre of mass r_S + (0, 0, z_OC)
+// moves with r_S'):
 //   T = 1/2 (m_B + m') |r_B'|^2 + 1/2 m_T |r_T'|^2 + m_T l^2 (cb^2 a'^2 + b'^2) / 24
 //       + 1/2 m_S |r_S'|^2 + 1/2 J_z psi'^2
 //     = 1/2 M_T |v|^2 + M_e l v . u + 1/2 I_e (cb^2 a'^2 + b'^2) + 1/2 J_z psi'^2,        (D1)
@@ -38,9 +38,9 @@
 // Generalized forces by virtual work, Q_i = sum_k F_k . dr_k/dq_i, with the application points
 //   r_B (A_B), r_S + R_z(psi) [x_OA, 0, z_OA] (A_S), r_S + R_z(psi) [x_OR, 0, z_OR] (A_R):
 //   dr/dx,y,z = I, dr_S/da = l e_a, dr_S/db = l e_b,
-//   d(R_z(psi) [x, 0, z])/dpsi = x (-sin psi, cos psi, 0), and all forces are horizontal (D5);
+//   d(R_z(psi) [x, 0, z])/dpsi = x (-sin psi, cos psi, 0), and all forces are horizontal;
 //   with inc = delta + beta_S:
-//     Q_x = A_B1 + A_S1 + A_R1 inc,  Q_y = A_B2 + A_S2 + A_R2 inc,  Q_z = 0
+//     Q_x = A_B1 + A_S1 + A_R1 inc,  Q_y = A_B2 + A_S2 + A_R2 inc,  Q_z = 0                   (D5)
 //     Q_alpha = -(A_S1 + A_R1 inc) l ca cb
 //     Q_beta  = (A_S1 sa sb + A_S2 cb) l + (A_R1 sa sb + A_R2 cb) inc l
 //     Q_psi   = x_OA (-A_S1 sin psi + A_S2 cos psi) + x_OR (-A_R1 sin psi + A_R2 cos psi) inc
@@ -92,8 +92,8 @@ Vec3 LagrangeModel::SailPointVelocity(const Vec6& q, const Vec6& qd) const {
 }
 
 AeroLoads LagrangeModel::Aero(const Vec6& q, const Vec6& qd, double delta) const {
-  // airflow at the balloon from v_B = r_B' = (x', y', z'), at the sail from r_S' (errata,
-  // "Conventions")
+  // airflow at the balloon from v_B = r_B' = (x', y', z'), at the sail from r_S'
+  // (errata, "Conventions")
   const Vec3 v_B = {qd[kX], qd[kY], qd[kZ]};
   return ComputeAero(p_, v_B, SailPointVelocity(q, qd), q[kPsi], delta);
 }
@@ -185,9 +185,9 @@ double LagrangeModel::KineticEnergy(const Vec6& q, const Vec6& qd) const {
 }
 
 double LagrangeModel::PotentialEnergy(const Vec6& q) const {
-  // V, second line of (D3): the same as -m_B g_B z - m_T g_T (z + l/2 e_z) - m_S g_S (z + l e_z +
-  // z_OC)
-  // + B z, grouped so that the large terms m g z (z = -35 km) do not cancel in floating point
+  // V, second line of (D3): the same as
+  //   -m_B g_B z - m_T g_T (z + l/2 e_z) - m_S g_S (z + l e_z + z_OC) + B z,
+  // grouped so that the large terms m g z (z = -35 km) do not cancel in floating point
   const double e_z = TetherDirection(q)[2];
   return (p_.B - p_.Weight()) * q[kZ] - p_.PendulumStiffness() * e_z - p_.m_S * p_.g_S * p_.z_OC;
 }

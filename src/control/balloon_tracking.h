@@ -1,5 +1,4 @@
-// Level 1 of the hierarchical controller: balloon trajectory tracking -> desired tether angle
-// beta_d.
+// Level 1 of the hierarchical controller: balloon trajectory tracking -> tether angle beta_d.
 //
 // Xu & Huo (2014), eqs. (4)-(6), corrected (PAPER_ERRATA.md): the balloon's y equation is
 // M y'' = A_B2 + T_y (M = m_B + m'), so the tether force that gives the closed loop

@@ -9,13 +9,13 @@
 // PAPER_ERRATA.md): psi_d is a function Psi(t, q1, q1') of time and the measured q1 = (x, y, z,
 // alpha, beta), and q1 is carried along the ideal inner-loop flow H1 q1'' + N1_bar = b1_bar A_S^d
 // (tether_control.h). Differentiating the measured psi_d instead feeds the rudder's reaction back
-// into psi_d and the loop is unstable. With h = ControllerConfig::fd_step and the flow's Taylor
-// expansion
+// into psi_d and the loop is unstable. With h = ControllerConfig::fd_step and the flow's
+// Taylor expansion
 //   q1(+-h) = q1 +- h q1' + h^2/2 q1'' +- h^3/6 q1''',  q1'(+-h) = q1' +- h q1'' + h^2/2 q1''',
 // (q1'' from the flow, q1''' by a central difference of the flow's q1'' along it),
 //   psi_d'  = (Psi(+h) - Psi(-h)) / 2h,   psi_d'' = (Psi(+h) - 2 Psi(0) + Psi(-h)) / h^2,
-// both with O(h^2) error (our derivation; the paper's eqs. (19)-(20) are wrong in sign and
-// incomplete).
+// both with O(h^2) error (our derivation; the paper's eqs. (19)-(20) are wrong in sign
+// and incomplete).
 #ifndef STRATOSAT_CONTROL_SAIL_YAW_REFERENCE_H_
 #define STRATOSAT_CONTROL_SAIL_YAW_REFERENCE_H_
 

@@ -1,5 +1,4 @@
-// Desired balloon trajectory y_d(t) in the paper frame (y south) and its derivatives up to the
-// fourth.
+// Desired balloon trajectory y_d(t) in the paper frame (y south) and its first four derivatives.
 //
 // Xu & Huo (2014), Sec. 4: a maneuver from P_A to P_B in t_s seconds,
 //   y_d(t) = (P_B - P_A)/2 tanh(10 t / t_s - 5) + (P_A + P_B)/2                         (eq. (21))

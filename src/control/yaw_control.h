@@ -3,7 +3,7 @@
 // Xu & Huo (2014), eq. (17), corrected (psi_d'' in place of psi''; PAPER_ERRATA.md). The psi row of
 // the equations of motion is J_z psi'' + N2 = b2 delta with (errata, Q_psi)
 //   N2 = -[x_OA (-A_S1 sin psi + A_S2 cos psi) + x_OR (-A_R1 sin psi + A_R2 cos psi) beta_S],
-//   b2 = x_OR (-A_R1 sin psi + A_R2 cos psi)  (= -x_OR Q_S S_R C_RC cos(beta_S) > 0 for x_OR < 0),
+//   b2 = x_OR (-A_R1 sin psi + A_R2 cos psi)   (= -x_OR Q_S S_R C_RC cos(beta_S) > 0, x_OR < 0),
 // so that
 //   delta = (N2 + J_z [psi_d'' + k_d3 (psi_d' - psi') + k_p3 (psi_d - psi)]) / b2        (eq. (17))
 // gives the closed loop psi_e'' + k_d3 psi_e' + k_p3 psi_e = 0 (eq. (18)), psi_e = psi_d - psi.
@@ -18,8 +18,8 @@
 
 namespace stratosat {
 
-// aero: the measured aerodynamic loads at (q, q') (any delta: A_S, A_R1, A_R2, beta_S do not depend
-// on it); returns the unclamped delta [rad]
+// aero: the measured aerodynamic loads at (q, q') (at any delta: A_S, A_R1, A_R2 and beta_S do
+// not depend on it); returns the unclamped delta [rad]
 double YawControl(const Params& p, const ControllerConfig& c, const Vec6& q, const Vec6& qd,
                   const AeroLoads& aero, const YawReference& ref);
 

@@ -53,8 +53,8 @@ struct Params {
 };
 
 // Reads and validates a parameter file. Every key is required, unknown keys are rejected, every
-// value must be finite and inside its physical range. Throws InputError("FILE: KEY: problem
-// (accepted: ...)").
+// value must be finite and inside its physical range.
+// Throws InputError("FILE: KEY: problem (accepted: ...)").
 Params LoadParams(const std::string& path);
 
 // Same, from TOML text; `name` is used as FILE in the messages.

@@ -6,8 +6,8 @@
 // y, z (no sign flips here; frames.h did them when the MJCF was built). With the two level hinges
 // tied to beta and alpha, the 8 MuJoCo velocities are v8 = G v6 with the constant 8x6 matrix G
 // (rows: x, y, z, alpha, beta, beta, alpha, psi). Hence, in paper coordinates,
-//   H = G^T M8 G,   n = G^T qfrc_bias,   Q = G^T qfrc_applied_total,   q'' = qacc[x, y, z, a, b,
-//   psi].
+//   H = G^T M8 G,   n = G^T qfrc_bias,   Q = G^T qfrc_applied_total,
+//   q'' = qacc[x, y, z, a, b, psi].
 #ifndef STRATOSAT_MUJOCO_ENGINE_MODEL_H_
 #define STRATOSAT_MUJOCO_ENGINE_MODEL_H_
 

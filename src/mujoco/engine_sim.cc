@@ -87,8 +87,8 @@ void EngineSim::SetDelta(double delta) {
 double EngineSim::Delta() const { return RudderDeflection(m_, d_, ctx_); }
 
 void EngineSim::Step() {
-  // time as t0 + k dt (not a running sum), so the controller sees the same times as the analytic
-  // run
+  // time as t0 + k dt (not a running sum), so the controller sees the same times as the
+  // analytic run
   d_->time = t0_ + static_cast<double>(ctx_.steps) * m_->opt.timestep;
   ctx_.control_due = (ctx_.steps % ctx_.control_every) == 0;
   mj_step(m_, d_);

@@ -1,4 +1,4 @@
-// A MuJoCo simulation of the stratospheric satellite: owns mjModel, mjData and the callbacks'
+// A MuJoCo simulation of the stratospheric satellite: owns mjModel, mjData and the callback
 // context.
 //
 // All inputs and outputs are in the paper's coordinates (state.h); the map to MuJoCo's 8

@@ -5,9 +5,8 @@
 // argument, so each mjData carries a pointer to its own EngineContext in d->userdata[0] (the MJCF
 // reserves the slot): several simulations run side by side, in threads, without any registry.
 //
-//   mjcb_passive -> ApplyBalloonTetherLoads: the balloon's weight m_B g_B, buoyancy and drag, and
-//   the
-//                   tether's weight m_T g_T (world gravity is off), into qfrc_passive.
+//   mjcb_passive -> ApplyBalloonTetherLoads: the balloon's weight m_B g_B, buoyancy and drag,
+//                   and the tether's weight m_T g_T (world gravity is off), into qfrc_passive.
 //   mjcb_control -> on the first stage of a control period, the context's RudderPolicy sets ctrl
 //                   (held over the stages); then ApplySailLoads adds the sail body's loads: its
 //                   weight m_S g_S, the sail side force and the rudder force of that ctrl.

@@ -20,8 +20,8 @@ std::string F(double x) {
 
 std::string V(const Vec3& v) { return F(v[0]) + " " + F(v[1]) + " " + F(v[2]); }
 
-// paper-frame unit vectors in the MuJoCo world frame: the slide axes that make qpos the paper's x,
-// y, z
+// paper-frame unit vectors in the MuJoCo world frame: the slide axes that make qpos the
+// paper's x, y, z
 Vec3 PaperAxis(int i) {
   Vec3 e_P{0, 0, 0};
   e_P[i] = 1.0;

@@ -8,15 +8,13 @@
 //             line from the balloon to its ground track, wind arrows at 35 and 20 km
 //   balloon   top-right inset, true scale: the balloon and the top of the tether
 //   sail      bottom-right inset, true scale, seen from above with the nose to the right: wing,
-//   boom
-//             and rudder. The MJCF's rudder geom is fixed to the sail body, so it is shown as a
-//             translucent ghost at delta = 0, and the deflected rudder is an extra box turned about
-//             the hinge (site "rudder_hinge") by rudder_gain * Overlay::delta (the angle may be
-//             exaggerated, the size is not; the inset says by how much)
+//             boom and rudder. The MJCF's rudder geom is fixed to the sail body, so it is shown
+//             as a translucent ghost at delta = 0, and the deflected rudder is an extra box turned
+//             about the hinge (site "rudder_hinge") by rudder_gain * Overlay::delta (the angle may
+//             be exaggerated, the size is not; the inset says by how much)
 //   map       bottom-left inset, top view, north up: the balloon's ground track (yellow), the
-//   desired
-//             orbit (green: the ground line world y = -y_d, frames.h, drawn ahead of the balloon
-//             and as its history), 500 m grid lines, balloon and sail ground points
+//             desired orbit (green: the ground line world y = -y_d, frames.h, drawn ahead of the
+//             balloon and as its history), 500 m grid lines, balloon and sail ground points
 //   text      top-left: t, y, y_d, y - y_d, delta, psi; optional title at the top
 // Each view has its own clip planes (overview 10 m .. 200 km, close-ups 0.1 m .. 2 km). Speed: by
 // default nothing is textured (Mesa's software rasterizer switches shader variants whenever

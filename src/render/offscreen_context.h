@@ -1,5 +1,5 @@
-// A headless OpenGL context for MuJoCo's renderer: OSMesa (Mesa's software rasterizer), no display,
-// no GPU.
+// A headless OpenGL context for MuJoCo's renderer: OSMesa (Mesa's software rasterizer), no
+// display, no GPU.
 //
 // MuJoCo 2.2.2 renders into its own offscreen framebuffer object (mjFB_OFFSCREEN, sized by the
 // model's <visual><global offwidth offheight>), so the OSMesa buffer bound here only has to exist;

@@ -6,8 +6,8 @@
 //   Q  against the virtual work of the aerodynamic forces at their application points,
 // and the integrated motion against conservation laws, the pendulum's closed-form period and RK4's
 // convergence order. Errors are unit-free: matrix entries by sqrt(H_ii H_jj), vectors of
-// generalized forces in the D^(-1/2) norm, D = diag(H) (so N and N m components are compared on one
-// footing).
+// generalized forces in the D^(-1/2) norm, D = diag(H), so N and N m components are compared on
+// one footing.
 #include "analytic/lagrange_model.h"
 
 #include <gtest/gtest.h>
@@ -166,8 +166,8 @@ TEST(LagrangeModelTest, MassMatrixSymmetricPositiveDefinite) {
   EXPECT_GT(min_rel_eig, 0.5);
 }
 
-// the errata's closed form, typed in again by hand (PAPER_ERRATA.md, "Corrected equations of
-// motion")
+// the errata's closed form, typed in again by hand
+// (PAPER_ERRATA.md, "Corrected equations of motion")
 Mat6 ErrataMassMatrix(const Params& p, const Vec6& q) {
   const double a = q[3], b = q[4];
   const double M_T = p.m_B + p.m_T + p.m_S + p.m_added;
@@ -415,8 +415,8 @@ TEST(LagrangeModelTest, EnergyConservedWithAeroOff) {
   RecordProperty("energy_drift_rel_swing", Sci(rel_swing));
   // RK4's energy error per step for an oscillator is ~ (omega dt)^6 / 144 ~ 2e-18
   // (omega = 0.026 rad/s), ~ 5e-14 over 20000 steps, plus roundoff of |E0| ~ 1.5e7 J; 1e-9 is the
-  // required bound. It is checked against the swing energy, which is 1e4 times smaller (stricter)
-  // than |E0|.
+  // required bound. It is checked against the swing energy, which is 1e4 times smaller than |E0|
+  // (stricter).
   EXPECT_LT(rel_swing, 1e-9);
   EXPECT_LT(rel_total, 1e-9);
 }
@@ -452,8 +452,9 @@ TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
             << " s over " << (crossings.size() - 1) / 2.0 << " periods, relative error " << rel
             << "\n";
   RecordProperty("pendulum_period_rel_error", Sci(rel));
-  // sources: amplitude (nonlinear) correction beta0^2/16 ~ 6e-10, RK4 phase error (omega dt)^4/120
-  // ~ 4e-13, linear interpolation of a crossing ~ (omega dt)^2 dt/period ~ 3e-12; required 1e-6
+  // sources: amplitude (nonlinear) correction beta0^2/16 ~ 6e-10,
+  // RK4 phase error (omega dt)^4/120 ~ 4e-13,
+  // linear interpolation of a crossing ~ (omega dt)^2 dt/period ~ 3e-12; required 1e-6
   EXPECT_LT(rel, 1e-6);
   // the fixed-pivot period 2 pi sqrt(I_e / K) is 0.8% longer: the test tells the two apart
   const double pivot = 2.0 * M_PI * std::sqrt(p.PendulumInertia() / p.PendulumStiffness());
@@ -547,8 +548,8 @@ TEST(LagrangeModelTest, Rk4IsFourthOrder) {
   RecordProperty("rk4_ratio_q", Sci(e_q1 / e_q2));
   RecordProperty("rk4_ratio_qd", Sci(e_v1 / e_v2));
   // order 4: ratio 2^4 = 16. The band 14..18.5 allows the next-order term (a few % at
-  // omega dt ~ 0.1) and the reference's own error ((1/16)^4 of e(dt/2)); order 3 (8) or 5 (32)
-  // fails
+  // omega dt ~ 0.1) and the reference's own error ((1/16)^4 of e(dt/2)); order 3 (ratio 8) or
+  // order 5 (ratio 32) fails
   EXPECT_GT(e_q1 / e_q2, 14.0);
   EXPECT_LT(e_q1 / e_q2, 18.5);
   EXPECT_GT(e_v1 / e_v2, 14.0);

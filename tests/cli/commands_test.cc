@@ -34,8 +34,8 @@ const std::string kParamsPath = std::string(STRATOSAT_MODELS_DIR) + "/params.tom
 const std::string kOpenLoopDemo =
     std::string(STRATOSAT_SOURCE_DIR) + "/scenarios/open_loop_demo.toml";
 
-// the CSV header of `stratosat run`, copied here on purpose: a change of the format must be
-// deliberate
+// the CSV header of `stratosat run`, copied here on purpose: a change of the format must
+// be deliberate
 const char* kHeader =
     "t_s,x_m,y_m,z_m,alpha_rad,beta_rad,psi_rad,xd_mps,yd_mps,zd_mps,alphad_radps,betad_radps,"
     "psid_radps,delta_rad,y_d_m,beta_d_rad,psi_d_rad,beta_S_rad,V_S_mps,A_B1_N,A_B2_N,A_S1_N,"
@@ -187,8 +187,8 @@ TEST(CommandsTest, DivergedRunExitsWith3AndKeepsRows) {
   EXPECT_EQ(s["status"], "diverged");
   EXPECT_FALSE(s["completed"].get<bool>());
   const double t_fail = s["failure_time_s"];
-  // the hand estimate: 25 km at a = (B - W) / M_T = 43960 / 6757.5 = 6.5 m/s^2 takes sqrt(2 * 25000
-  // / 6.5) = 88 s; the band allows for the tether's share of the inertia and the drag
+  // the hand estimate: 25 km at a = (B - W) / M_T = 43960 / 6757.5 = 6.5 m/s^2 takes
+  // sqrt(2 * 25000 / 6.5) = 88 s; the band allows for the tether's share of the inertia and drag
   EXPECT_GT(t_fail, 50.0);
   EXPECT_LT(t_fail, 200.0);
   EXPECT_NE(s["error"].get<std::string>().find("altitude"), std::string::npos) << s["error"];

@@ -46,8 +46,8 @@ TEST(SailYawReferenceTest, DerivativesMatchIntegratedDesignFlow) {
   const State s = MidManeuverState();
   const double t = 4800.0;
   const YawReference r = SailYawReference(model, c, traj, t, s.q, s.qd);
-  // independent check: integrate the flow +-H with fine RK4 and difference psi_d along it; H = 0.2
-  // s against the flow's 5 s time constant gives O((H / 5 s)^2) ~ 2e-3 truncation
+  // independent check: integrate the flow +-H with fine RK4 and difference psi_d along it;
+  // H = 0.2 s against the flow's 5 s time constant gives O((H / 5 s)^2) ~ 2e-3 truncation
   const double H = 0.2;
   const State sp = Flow(model, c, traj, t, s, H, 40), sm = Flow(model, c, traj, t, s, -H, 40);
   const double pp = EvaluateDesignPoint(model, c, traj, t + H, sp.q, sp.qd).psi_d;

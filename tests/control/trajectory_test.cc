@@ -21,8 +21,8 @@ TEST(TrajectoryTest, PaperEquation21) {
 
 TEST(TrajectoryTest, DerivativesMatchCentralDifferences) {
   Trajectory t;
-  const double h =
-      1.0;  // [s]: y_d varies on 1 / k = 1000 s, so O(h^2) truncation is ~1e-6 relative
+  // [s]: y_d varies on 1 / k = 1000 s, so O(h^2) truncation is ~1e-6 relative
+  const double h = 1.0;
   for (double time : {1000.0, 4000.0, 5000.0, 6500.0}) {
     const auto m = t.Eval(time - h), c = t.Eval(time), p = t.Eval(time + h);
     for (int k = 0; k < 4; ++k) {

@@ -1,5 +1,5 @@
-// Level 4, eq. (17): on the design model the yaw error obeys psi_e'' + k_d3 psi_e' + k_p3 psi_e =
-// 0.
+// Level 4, eq. (17): on the design model the yaw error obeys
+//   psi_e'' + k_d3 psi_e' + k_p3 psi_e = 0.
 #include "control/yaw_control.h"
 
 #include <gtest/gtest.h>

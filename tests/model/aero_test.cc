@@ -1,5 +1,5 @@
-// Unit tests of the aerodynamic force law (src/aero.cc) in the paper frame (x east, y south, z
-// down).
+// Unit tests of the aerodynamic force law (src/model/aero.cc) in the paper frame
+// (x east, y south, z down).
 #include "model/aero.h"
 
 #include <gtest/gtest.h>
@@ -98,8 +98,8 @@ TEST(AeroTest, RudderForceIsPerUnitTimesIncidence) {
   const double inc = delta + f.beta_S;
   EXPECT_NEAR(f.A_R[0], f.A_R1 * inc, kRelTol * std::abs(f.A_R1));
   EXPECT_NEAR(f.A_R[1], f.A_R2 * inc, kRelTol * std::abs(f.A_R2));
-  // rudder and sail forces are parallel (same direction law [sin(psi + beta_S), -cos(psi +
-  // beta_S)])
+  // rudder and sail forces are parallel (same direction law
+  // [sin(psi + beta_S), -cos(psi + beta_S)])
   const double cross = f.A_R1 * f.A_S[1] - f.A_R2 * f.A_S[0];
   EXPECT_NEAR(cross, 0.0, kRelTol * std::hypot(f.A_R1, f.A_R2) * Norm2(f.A_S));
   EXPECT_EQ(f.A_R[2], 0.0);
@@ -114,8 +114,8 @@ TEST(AeroTest, SideslipWrapsToMinusPiPi) {
     const AeroLoads g = ComputeAero(p, {0.0, 0.0, 0.0}, v_S, 0.1 + 2.0 * M_PI * k, 0.0);
     EXPECT_NEAR(g.beta_S, f.beta_S, 1e-13);
   }
-  // flow angle near +pi, sail yawed near -pi: the raw difference 2.9 - (-3.0) = 5.9 wraps to 5.9 -
-  // 2 pi
+  // flow angle near +pi, sail yawed near -pi: the raw difference 2.9 - (-3.0) = 5.9 wraps to
+  // 5.9 - 2 pi
   const double flow = 2.9;
   const Vec3 v_flow = {p.V20 + std::cos(flow), std::sin(flow), 0.0};
   const AeroLoads h = ComputeAero(p, {0.0, 0.0, 0.0}, v_flow, -3.0, 0.0);

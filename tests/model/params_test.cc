@@ -100,8 +100,8 @@ TEST(ParamsTest, BuoyancyIsExactBalance) {
   // (3.6e-12 N), plus the decimal inputs' own representation error (~1e-16 relative): ~1e-11 N.
   // 1e-9 N leaves a factor 100 and is still 3e8 times smaller than Table 1's 0.325 N rounding
   EXPECT_NEAR(p.B, 44039.675, 1e-9);
-  // the loader fills B with Weight() itself: exactly the same operations, so exactly the same
-  // double
+  // the loader fills B with Weight() itself: exactly the same operations, so exactly the
+  // same double
   EXPECT_EQ(p.B, p.Weight());
   EXPECT_NEAR(p.B, hand, 1e-9);  // same bound as above
 }

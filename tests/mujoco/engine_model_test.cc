@@ -1,5 +1,5 @@
-// Tests of the model check and coordinate map (src/engine_model.cc) and of EngineSim's loading
-// errors.
+// Tests of the model check and coordinate map (src/mujoco/engine_model.cc) and of EngineSim's
+// loading errors.
 //
 // ResolveModel must accept the generated model and reject any MJCF that differs in a way the
 // physics code depends on, naming the element at fault. Each bad model is the generated MJCF with

@@ -1,5 +1,5 @@
-// Tests of the MuJoCo callbacks and their per-simulation context (src/force_callbacks.cc), through
-// EngineSim.
+// Tests of the MuJoCo callbacks and their per-simulation context (src/mujoco/force_callbacks.cc),
+// through EngineSim.
 //
 // mjcb_passive and mjcb_control are process-wide globals; each mjData finds its own EngineContext
 // in userdata[0]. So: simulations with different parameters must not see each other's (interleaved
@@ -36,8 +36,8 @@ constexpr int kSteps = 2000;  // 200 s: long enough for the sail's yaw oscillati
 Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // the paper's initial state tilted by 0.01 rad (as validation.h's TiltedStart; that library is not
-// linked here), with a sail yaw of 0.1 rad so the sail and rudder forces are non-zero from the
-// start
+// linked here), with a sail yaw of 0.1 rad so that the sail and rudder forces are non-zero from
+// the start
 State Start() {
   State s;
   s.q << 0, 1000, -35000, 0.01, 0.01, 0.1;

@@ -204,8 +204,8 @@ TEST(MjcfBuilderTest, JointAxesInWorldFrame) {
 }
 
 TEST(MjcfBuilderTest, TetherAnglesMoveTheSailAsThePaperSays) {
-  // beta > 0 puts the sail south (world -y), alpha > 0 west (world -x): e = (-sin a cos b, sin b,
-  // cos a cos b) in the paper frame; qpos is in radians
+  // beta > 0 puts the sail south (world -y), alpha > 0 west (world -x):
+  // e = (-sin a cos b, sin b, cos a cos b) in the paper frame; qpos is in radians
   const Params p = TableParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);

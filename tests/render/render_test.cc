@@ -1,6 +1,6 @@
 // Tests of the headless renderer and the MP4 encoder (src/render/): frames render without a
-// display, show what they should where the camera projects it, and encode to a video ffprobe can
-// read.
+// display, show what they should where the camera projects it, and encode to a video that ffprobe
+// can read.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 

@@ -65,22 +65,21 @@ TEST(ScenarioRunTest, ClosedLoopEngineVersusAnalyticFullScenario) {
 
 // Bands derived by hand from Table 1 (not from our output):
 //  * tracking: the paper reports "about 1 m"; our inner loops are the paper's laws, so the same
-//  order:
-//    0.3 m .. 3 m. At 10000 s y_d has nearly arrived (500 (1 - tanh 5) = 0.045 m to go): |e| < 0.1
-//    m.
-//  * beta: the peak lateral force is T_y = M y_d'' - A_B2 with max y_d'' = 500 k^2 (4 / 3^1.5) =
-//    3.85e-4 m/s^2 (k = 1e-3 1/s) and |A_B2| <= k_B y'^2 = 13.74 * 0.5^2 = 3.4 N near the
-//    maneuver's middle, so |T_y| ~ 3.4 .. 6 N and beta ~ atan(T_y / W) = 3.5e-3 .. 6e-3 rad (W =
-//    985 N).
-//  * rudder: the sail force that holds beta is |A_S| ~ |T_y| ~ 5 N, beta_S = A_S / (Q_S S_S 2 pi)
-//  with
-//    Q_S = 0.5 rho 25^2 = 2.64 Pa -> 0.05 rad; yaw balance x_OA A_S + x_OR A_R = 0 gives
-//    delta + beta_S = -(x_OA / x_OR)(S_S / S_R) beta_S = -0.605 beta_S, delta = -1.6 beta_S ~ -4.6
-//    deg: band -3 .. -8 deg after the first second (the initial yaw transient is excluded, as the
+//    order: 0.3 m .. 3 m. At 10000 s y_d has nearly arrived (500 (1 - tanh 5) = 0.045 m to go):
+//    |e| < 0.1 m.
+//  * beta: the peak lateral force is T_y = M y_d'' - A_B2 with
+//    max y_d'' = 500 k^2 (4 / 3^1.5) = 3.85e-4 m/s^2 (k = 1e-3 1/s) and
+//    |A_B2| <= k_B y'^2 = 13.74 * 0.5^2 = 3.4 N near the maneuver's middle, so |T_y| ~ 3.4 .. 6 N
+//    and beta ~ atan(T_y / W) = 3.5e-3 .. 6e-3 rad (W = 985 N).
+//  * rudder: the sail force that holds beta is |A_S| ~ |T_y| ~ 5 N,
+//    beta_S = A_S / (Q_S S_S 2 pi) with Q_S = 0.5 rho 25^2 = 2.64 Pa -> 0.05 rad; the yaw balance
+//    x_OA A_S + x_OR A_R = 0 gives
+//      delta + beta_S = -(x_OA / x_OR)(S_S / S_R) beta_S = -0.605 beta_S,
+//      delta = -1.6 beta_S ~ -4.6 deg:
+//    band -3 .. -8 deg after the first second (the initial yaw transient is excluded, as the
 //    paper's figure does), and |beta_S + delta| ~ 0.6 beta_S well inside the paper's 10 deg range.
 //  * altitude: with the exact balance the centre of inertia keeps its height, so the balloon moves
-//  by
-//    the tether geometry only, (M_e l / M_T) (1 - cos beta) ~ 225 m * beta^2 / 2 < 1 cm.
+//    by the tether geometry only, (M_e l / M_T) (1 - cos beta) ~ 225 m * beta^2 / 2 < 1 cm.
 //  * alpha: driven only by the sail force's small x component: |alpha| << |beta|.
 TEST_F(PaperScenario, MetricsInDerivedBands) {
   const nlohmann::json& s = *summary_;
