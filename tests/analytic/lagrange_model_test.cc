@@ -23,6 +23,7 @@
 
 #include "model/aero.h"
 #include "model/params.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -38,9 +39,6 @@ std::string Sci(double x) {
   s << std::scientific << x;
   return s.str();
 }
-
-// Table 1 parameters (models/params.toml, B = exact balance)
-Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // no aerodynamic forces at all (both densities zero)
 Params AeroOff(Params p) {
@@ -112,7 +110,7 @@ Vec6 GradientFd(const F& f, const Vec6& q) {
 // mass matrix
 
 TEST(LagrangeModelTest, MassMatrixIsHessianOfKineticEnergy) {
-  const LagrangeModel model(TableParams());
+  const LagrangeModel model(PaperParams());
   std::mt19937 rng(kSeed);
   double max_err = 0.0;
   for (int k = 0; k < kNumRandomStates; ++k) {
@@ -144,7 +142,7 @@ TEST(LagrangeModelTest, MassMatrixIsHessianOfKineticEnergy) {
 }
 
 TEST(LagrangeModelTest, MassMatrixSymmetricPositiveDefinite) {
-  const LagrangeModel model(TableParams());
+  const LagrangeModel model(PaperParams());
   std::mt19937 rng(kSeed + 1);
   double min_rel_eig = std::numeric_limits<double>::infinity();
   for (int k = 0; k < kNumRandomStates; ++k) {
@@ -211,7 +209,7 @@ Vec6 ErrataBias(const Params& p, const Vec6& q, const Vec6& qd) {
 }
 
 TEST(LagrangeModelTest, MatchesErrataClosedForm) {
-  Params p = TableParams();
+  Params p = PaperParams();
   p.B = p.Weight() + 500.0;  // B != W so that n3's constant term is exercised
   const LagrangeModel model(p);
   std::mt19937 rng(kSeed + 2);
@@ -244,7 +242,7 @@ TEST(LagrangeModelTest, MatchesErrataClosedForm) {
 // bias terms
 
 TEST(LagrangeModelTest, BiasMatchesLagrangianFiniteDifferences) {
-  Params p = TableParams();
+  Params p = PaperParams();
   p.B = p.Weight() + 500.0;  // B != W so that dV/dz = B - W is exercised
   const LagrangeModel model(p);
   std::mt19937 rng(kSeed + 3);
@@ -293,7 +291,7 @@ TEST(LagrangeModelTest, BiasMatchesLagrangianFiniteDifferences) {
 // generalized forces
 
 TEST(LagrangeModelTest, GeneralizedForceIsVirtualWork) {
-  Params p = TableParams();
+  Params p = PaperParams();
   // nonzero vertical offsets: they must drop out (forces are horizontal)
   p.z_OA = 0.3;
   p.z_OR = 0.5;
@@ -358,7 +356,7 @@ TEST(LagrangeModelTest, GeneralizedForceIsVirtualWork) {
 }
 
 TEST(LagrangeModelTest, SailPointVelocityIsDerivativeOfSailPoint) {
-  const LagrangeModel model(TableParams());
+  const LagrangeModel model(PaperParams());
   std::mt19937 rng(kSeed + 5);
   double max_err = 0.0;
   for (int k = 0; k < kNumRandomStates; ++k) {
@@ -391,7 +389,7 @@ double Energy(const LagrangeModel& m, const State& s) {
 }
 
 TEST(LagrangeModelTest, EnergyConservedWithAeroOff) {
-  const LagrangeModel model(AeroOff(TableParams()));
+  const LagrangeModel model(AeroOff(PaperParams()));
   State s;
   s.q << 0.0, 0.0, -35000.0, 0.01, 0.01, 0.0;
   s.qd << 0.0, 0.0, 0.0, 0.0, 0.0, 0.05;  // a yaw rate too: J_z's energy must stay constant as well
@@ -422,7 +420,7 @@ TEST(LagrangeModelTest, EnergyConservedWithAeroOff) {
 }
 
 TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
-  const Params p = AeroOff(TableParams());
+  const Params p = AeroOff(PaperParams());
   const LagrangeModel model(p);
   State s;
   s.q << 0.0, 0.0, -35000.0, 0.0, 1e-4, 0.0;
@@ -462,7 +460,7 @@ TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
 }
 
 TEST(LagrangeModelTest, AltitudeConstantAtExactBalance) {
-  const Params p = AeroOff(TableParams());  // B = "balance" in the file: B = Weight()
+  const Params p = AeroOff(PaperParams());  // B = "balance" in the file: B = Weight()
   ASSERT_EQ(p.B, p.Weight());
   const LagrangeModel model(p);
   const double dt = 0.1;
@@ -505,7 +503,7 @@ TEST(LagrangeModelTest, AltitudeConstantAtExactBalance) {
 // integrator
 
 TEST(LagrangeModelTest, Rk4IsFourthOrder) {
-  const LagrangeModel model(TableParams());  // aero on: a generic, dissipative, forced trajectory
+  const LagrangeModel model(PaperParams());  // aero on: a generic, dissipative, forced trajectory
   // a moderate start (sideslip beta_S = -0.2 rad); the sail's yaw oscillation, about 1.1 rad/s here
   // (no aerodynamic yaw damping), is the fastest motion
   State s0;

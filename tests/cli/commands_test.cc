@@ -24,13 +24,14 @@
 #include "sim/run_scenario.h"
 #include "sim/scenario_run.h"
 #include "support/scenario_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kParamsPath = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+const std::string kParamsPath = PaperParamsPath();
 const std::string kOpenLoopDemo =
     std::string(STRATOSAT_SOURCE_DIR) + "/scenarios/open_loop_demo.toml";
 

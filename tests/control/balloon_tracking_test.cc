@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "support/controller_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -27,7 +28,7 @@ void IdealOuterLoop(const ControllerConfig& c, const Trajectory& traj, double t0
 }
 
 TEST(BalloonTrackingTest, FeedforwardDerivativesAlongIdealOuterLoop) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const ControllerConfig c;
   const Trajectory traj;
   const State s = MidManeuverState();
@@ -49,7 +50,7 @@ TEST(BalloonTrackingTest, FeedforwardDerivativesAlongIdealOuterLoop) {
 }
 
 TEST(BalloonTrackingTest, SignAndPaperVersusRod) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   ControllerConfig c;
   Trajectory traj;
   traj.kind = Trajectory::Kind::kConstant;
@@ -73,7 +74,7 @@ TEST(BalloonTrackingTest, FeedforwardNoneZeroesDerivatives) {
   ControllerConfig c;
   c.feedforward = ControllerConfig::Feedforward::kNone;
   const State s = MidManeuverState();
-  const TetherReference r = BalloonTracking(TestParams(), c, Trajectory(), 4800, s.q, s.qd);
+  const TetherReference r = BalloonTracking(PaperParams(), c, Trajectory(), 4800, s.q, s.qd);
   EXPECT_EQ(r.beta_d_dot, 0);
   EXPECT_EQ(r.beta_d_ddot, 0);
 }

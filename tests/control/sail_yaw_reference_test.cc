@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "support/controller_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -39,7 +40,7 @@ State Flow(const LagrangeModel& model, const ControllerConfig& c, const Trajecto
 }
 
 TEST(SailYawReferenceTest, DerivativesMatchIntegratedDesignFlow) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   const Trajectory traj;
@@ -60,7 +61,7 @@ TEST(SailYawReferenceTest, DerivativesMatchIntegratedDesignFlow) {
 }
 
 TEST(SailYawReferenceTest, Equation15) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   const State s = MidManeuverState();
@@ -73,7 +74,7 @@ TEST(SailYawReferenceTest, Equation15) {
 }
 
 TEST(SailYawReferenceTest, NoFeedforwardGivesZeroDerivatives) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   ControllerConfig c;
   c.feedforward = ControllerConfig::Feedforward::kNone;
   const State s = MidManeuverState();

@@ -6,12 +6,13 @@
 #include <cmath>
 
 #include "support/controller_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
 TEST(TetherControlTest, DesignModelBetaFollowsEquation11) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   const State s = MidManeuverState();
@@ -44,7 +45,7 @@ TEST(TetherControlTest, DesignModelBetaFollowsEquation11) {
 TEST(TetherControlTest, SailForcePushesTetherTowardReference) {
   // beta above its reference and at rest: the demanded force must pull the sail back (negative y
   // force for beta > beta_d, since b1_bar's beta entry l cos(beta) is positive)
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   ControllerConfig c;
   c.feedforward = ControllerConfig::Feedforward::kNone;

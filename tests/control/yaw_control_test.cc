@@ -9,12 +9,13 @@
 
 #include "analytic/lagrange_model.h"
 #include "support/controller_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
 TEST(YawControlTest, ClosedYawLoopOnTheModel) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   std::mt19937 rng(7);
@@ -41,7 +42,7 @@ TEST(YawControlTest, ClosedYawLoopOnTheModel) {
 
 TEST(YawControlTest, PositiveDeflectionTurnsTheSailPositive) {
   // x_OR < 0: delta > 0 gives a positive yaw moment (PAPER_ERRATA.md, "Conventions")
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   State s = MidManeuverState();
   s.q[kPsi] = std::atan2(model.Aero(s.q, s.qd, 0).b, model.Aero(s.q, s.qd, 0).a);  // beta_S = 0

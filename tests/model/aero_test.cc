@@ -9,12 +9,10 @@
 #include <string>
 
 #include "model/params.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
-
-// Table 1 parameters (models/params.toml)
-Params TestParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // same-state comparisons of a few floating-point operations: a few eps, relative
 constexpr double kRelTol = 1e-14;
@@ -22,7 +20,7 @@ constexpr double kRelTol = 1e-14;
 double Norm2(const Vec3& v) { return std::hypot(v[0], v[1]); }
 
 TEST(AeroTest, BalloonDragDirectionAndMagnitude) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   // balloon moving (10, 4) m/s in a 30 m/s east wind: air-relative (u, w) = (-20, 4) m/s
   const AeroLoads f = ComputeAero(p, {10.0, 4.0, 0.0}, {5.0, 0.0, 0.0}, 0.0, 0.0);
   // hand value: |A_B| = 1/2 rho_B S_B C_Bx (u^2 + w^2) = 0.5 * 0.00846 * 6496.3 * 0.5 * 416 N
@@ -37,14 +35,14 @@ TEST(AeroTest, BalloonDragDirectionAndMagnitude) {
 }
 
 TEST(AeroTest, BalloonDragZeroAtWindSpeed) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const AeroLoads f = ComputeAero(p, {p.V35, 0.0, 3.0}, {p.V20, 0.0, 0.0}, 0.0, 0.0);
   EXPECT_EQ(f.A_B[0], 0.0);
   EXPECT_EQ(f.A_B[1], 0.0);
 }
 
 TEST(AeroTest, SailDynamicPressureHandValue) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   // sail point moving (10, 2) m/s in a 5 m/s east wind: (a, b) = (5, 2), V_S^2 = 29
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.0, 0.0);
   EXPECT_NEAR(f.a, 5.0, kRelTol * 5.0);
@@ -56,7 +54,7 @@ TEST(AeroTest, SailDynamicPressureHandValue) {
 }
 
 TEST(AeroTest, SailSideslipSignAndForceDirection) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   // sail moving east faster than the air, with a southward component (b > 0), psi = 0
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.0, 0.0);
   EXPECT_GT(f.beta_S, 0.0);
@@ -74,7 +72,7 @@ TEST(AeroTest, SailSideslipSignAndForceDirection) {
 }
 
 TEST(AeroTest, SideslipRelativeToSailAxis) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   // the same airflow seen from a sail yawed by psi: beta_S = atan2(b, a) - psi
   const double psi = 0.2;
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, psi, 0.0);
@@ -82,7 +80,7 @@ TEST(AeroTest, SideslipRelativeToSailAxis) {
 }
 
 TEST(AeroTest, RudderForceZeroAtZeroIncidence) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const AeroLoads f0 = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.1, 0.0);
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.1, -f0.beta_S);
   EXPECT_EQ(f.A_R[0], 0.0);
@@ -92,7 +90,7 @@ TEST(AeroTest, RudderForceZeroAtZeroIncidence) {
 }
 
 TEST(AeroTest, RudderForceIsPerUnitTimesIncidence) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const double delta = 0.07;
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, -3.0, 0.0}, -0.3, delta);
   const double inc = delta + f.beta_S;
@@ -106,7 +104,7 @@ TEST(AeroTest, RudderForceIsPerUnitTimesIncidence) {
 }
 
 TEST(AeroTest, SideslipWrapsToMinusPiPi) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const Vec3 v_S = {10.0, 2.0, 0.0};
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, v_S, 0.1, 0.0);
   // psi and psi + 2 pi k give the same beta_S (a few eps of 2 pi k from the subtraction)
@@ -125,7 +123,7 @@ TEST(AeroTest, SideslipWrapsToMinusPiPi) {
 }
 
 TEST(AeroTest, ZeroAirspeedGivesNoSailForce) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {p.V20, 0.0, 0.0}, 0.4, 0.1);
   EXPECT_EQ(f.V_S, 0.0);
   EXPECT_EQ(f.beta_S, 0.0);

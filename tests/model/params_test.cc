@@ -19,12 +19,13 @@
 #include <vector>
 
 #include "io/input_error.h"
+#include "support/test_params.h"
 #include "support/text_mutation.h"
 
 namespace stratosat {
 namespace {
 
-const std::string kParamsPath = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+const std::string kParamsPath = PaperParamsPath();
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

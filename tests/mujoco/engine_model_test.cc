@@ -22,12 +22,11 @@
 #include "model/params.h"
 #include "mujoco/engine_sim.h"
 #include "mujoco/mjcf_builder.h"
+#include "support/test_params.h"
 #include "support/text_mutation.h"
 
 namespace stratosat {
 namespace {
-
-Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -73,7 +72,7 @@ ModelPtr LoadFile(const std::string& path, std::string* err) {
 }
 
 TEST(EngineModelTest, AcceptsGeneratedModel) {
-  const TempFile f(BuildMjcf(TableParams()));
+  const TempFile f(BuildMjcf(PaperParams()));
   std::string err;
   const ModelPtr m = LoadFile(f.path(), &err);
   ASSERT_TRUE(m) << err;
@@ -103,7 +102,7 @@ struct BadModel {
 };
 
 TEST(EngineModelTest, RejectsModelsThatDifferFromTheExpectedStructure) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const std::string good = BuildMjcf(p);
   const std::vector<BadModel> cases = {
       // renamed (and the actuator with it, so MuJoCo still compiles): 8 joints, none sail_yaw
@@ -172,7 +171,7 @@ void ExpectMuJoCoMessage(const std::string& path) {
   ASSERT_FALSE(m);
   ASSERT_FALSE(mujoco_err.empty());
   try {
-    EngineSim sim(TableParams(), 0.1, path);
+    EngineSim sim(PaperParams(), 0.1, path);
     ADD_FAILURE() << "no InputError for " << path;
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -193,7 +192,7 @@ TEST(EngineModelTest, EngineSimReportsMissingFile) {
 }
 
 TEST(EngineModelTest, EngineSimReportsParseError) {
-  std::string xml = BuildMjcf(TableParams());
+  std::string xml = BuildMjcf(PaperParams());
   xml = ReplaceOnce(xml, "  </worldbody>\n", "");  // unbalanced XML
   const TempFile f(xml);
   ExpectMuJoCoMessage(f.path());
@@ -202,12 +201,12 @@ TEST(EngineModelTest, EngineSimReportsParseError) {
 TEST(EngineModelTest, EngineSimRejectsBadTimestep) {
   for (double dt : {0.0, -0.1, std::numeric_limits<double>::infinity(),
                     std::numeric_limits<double>::quiet_NaN()}) {
-    EXPECT_THROW(EngineSim(TableParams(), dt), InputError) << dt;
+    EXPECT_THROW(EngineSim(PaperParams(), dt), InputError) << dt;
   }
 }
 
 TEST(EngineModelTest, PaperToEngineMapStructure) {
-  const TempFile f(BuildMjcf(TableParams()));
+  const TempFile f(BuildMjcf(PaperParams()));
   const ModelPtr m = LoadFile(f.path(), nullptr);
   ASSERT_TRUE(m);
   const EngineIndex idx = ResolveModel(m.get(), f.path());

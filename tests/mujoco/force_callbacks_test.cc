@@ -26,14 +26,13 @@
 #include "model/params.h"
 #include "model/state.h"
 #include "mujoco/engine_sim.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
 constexpr double kDt = 0.1;   // the scenario's RK4 step [s]
 constexpr int kSteps = 2000;  // 200 s: long enough for the sail's yaw oscillation (period ~6 s)
-
-Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // the paper's initial state tilted by 0.01 rad (as validation.h's TiltedStart; that library is not
 // linked here), with a sail yaw of 0.1 rad so that the sail and rudder forces are non-zero from
@@ -50,9 +49,9 @@ struct SimSetup {
   Params p;
   double delta;
 };
-SimSetup SetupA() { return {TableParams(), 0.01}; }
+SimSetup SetupA() { return {PaperParams(), 0.01}; }
 SimSetup SetupB() {
-  Params p = TableParams();
+  Params p = PaperParams();
   p.V20 = 8.0;
   return {p, -0.02};
 }
@@ -98,10 +97,10 @@ TEST(ForceCallbacksTest, CallbacksNullWithoutSimulations) {
   EXPECT_EQ(mjcb_passive, nullptr);
   EXPECT_EQ(mjcb_control, nullptr);
   {
-    EngineSim a(TableParams(), kDt);
+    EngineSim a(PaperParams(), kDt);
     EXPECT_NE(mjcb_passive, nullptr);
     EXPECT_NE(mjcb_control, nullptr);
-    { EngineSim b(TableParams(), kDt); }
+    { EngineSim b(PaperParams(), kDt); }
     // b's destruction must not uninstall a's callbacks (reference counted)
     EXPECT_NE(mjcb_passive, nullptr);
     EXPECT_NE(mjcb_control, nullptr);
@@ -169,7 +168,7 @@ TEST(ForceCallbacksTest, ConcurrentSimulationsAreBitIdenticalToRunsAlone) {
 }
 
 TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
-  EngineSim sim(TableParams(), kDt);
+  EngineSim sim(PaperParams(), kDt);
   sim.SetState(Start());
   sim.SetDelta(0.05);
   ASSERT_NE(mjcb_passive, nullptr);  // the callbacks are installed while sim lives
@@ -188,7 +187,7 @@ TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
   double stray = 0.0;
   for (int i = 0; i < m->nv; ++i) stray = std::max(stray, std::fabs(plain->qfrc_passive[i]));
   // a data of this model carrying another simulation's context: the context's model check refuses
-  EngineSim other(TableParams(), kDt);
+  EngineSim other(PaperParams(), kDt);
   mjData* foreign = mj_makeData(m);
   std::memcpy(foreign->qpos, sim.data()->qpos, m->nq * sizeof(mjtNum));
   std::memcpy(foreign->qvel, sim.data()->qvel, m->nv * sizeof(mjtNum));
@@ -210,7 +209,7 @@ TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
 }
 
 TEST(ForceCallbacksTest, RudderForceVanishesAtZeroIncidence) {
-  EngineSim sim(TableParams(), kDt);
+  EngineSim sim(PaperParams(), kDt);
   sim.SetState(Start());
   sim.SetDelta(0.0);
   // sail point moving east at 30 m/s in a 5 m/s wind, psi = 0.1: beta_S = -0.1 rad
@@ -273,7 +272,7 @@ bool SameBits(const State& a, const State& b) {
 
 void CheckPolicyCalls(int control_every, int steps) {
   SCOPED_TRACE("control_every = " + std::to_string(control_every));
-  EngineSim sim(TableParams(), kDt);
+  EngineSim sim(PaperParams(), kDt);
   sim.SetState(Start());
   CountingPolicy policy;
   sim.SetPolicy(&policy, control_every);

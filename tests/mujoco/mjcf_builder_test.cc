@@ -21,14 +21,13 @@
 
 #include "model/frames.h"
 #include "model/params.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
-const std::string kParamsPath = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+const std::string kParamsPath = PaperParamsPath();
 const std::string kModelPath = std::string(STRATOSAT_MODELS_DIR) + "/stratosat.xml";
-
-Params TableParams() { return LoadParams(kParamsPath); }
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -66,7 +65,7 @@ ModelPtr LoadXmlText(const std::string& xml, std::string* err) {
 // the generated model of the committed parameters, compiled
 ModelPtr GeneratedModel() {
   std::string err;
-  ModelPtr m = LoadXmlText(BuildMjcf(TableParams()), &err);
+  ModelPtr m = LoadXmlText(BuildMjcf(PaperParams()), &err);
   EXPECT_TRUE(m) << "MuJoCo: " << err;
   return m;
 }
@@ -80,7 +79,7 @@ int Joint(const mjModel* m, const char* name) { return mj_name2id(m, mjOBJ_JOINT
 
 TEST(MjcfBuilderTest, GeneratedModelCompiles) {
   std::string err;
-  const ModelPtr m = LoadXmlText(BuildMjcf(TableParams()), &err);
+  const ModelPtr m = LoadXmlText(BuildMjcf(PaperParams()), &err);
   ASSERT_TRUE(m) << "MuJoCo: " << err;
   EXPECT_EQ(m->nq, 8);
   EXPECT_EQ(m->nv, 8);
@@ -94,7 +93,7 @@ TEST(MjcfBuilderTest, GeneratedModelCompiles) {
 }
 
 TEST(MjcfBuilderTest, BodyMassesSumToSystemMass) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);
   double total = 0.0;
@@ -116,7 +115,7 @@ TEST(MjcfBuilderTest, BodyMassesSumToSystemMass) {
 }
 
 TEST(MjcfBuilderTest, TetherIsUniformRod) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);
   const int t = Body(m.get(), mjcf_names::kTether);
@@ -146,7 +145,7 @@ TEST(MjcfBuilderTest, TetherIsUniformRod) {
 }
 
 TEST(MjcfBuilderTest, AddedMassIsArmatureOnTheSlides) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);
   for (const char* name : {mjcf_names::kBalloonX, mjcf_names::kBalloonY, mjcf_names::kBalloonZ}) {
@@ -200,13 +199,13 @@ TEST(MjcfBuilderTest, JointAxesInWorldFrame) {
     }
   }
   // the compiler reads angles as radians (no joint has a range whose conversion could be seen)
-  EXPECT_NE(BuildMjcf(TableParams()).find("angle=\"radian\""), std::string::npos);
+  EXPECT_NE(BuildMjcf(PaperParams()).find("angle=\"radian\""), std::string::npos);
 }
 
 TEST(MjcfBuilderTest, TetherAnglesMoveTheSailAsThePaperSays) {
   // beta > 0 puts the sail south (world -y), alpha > 0 west (world -x):
   // e = (-sin a cos b, sin b, cos a cos b) in the paper frame; qpos is in radians
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);
   DataPtr d(mj_makeData(m.get()));
@@ -226,7 +225,7 @@ TEST(MjcfBuilderTest, TetherAnglesMoveTheSailAsThePaperSays) {
 }
 
 TEST(MjcfBuilderTest, PaperInitialKeyframeAt35km) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);
   const int key = mj_name2id(m.get(), mjOBJ_KEY, "paper_initial");
@@ -248,7 +247,7 @@ TEST(MjcfBuilderTest, PaperInitialKeyframeAt35km) {
 }
 
 TEST(MjcfBuilderTest, RudderControlRangeIsDeltaMax) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   const ModelPtr m = GeneratedModel();
   ASSERT_TRUE(m);
   const int a = mj_name2id(m.get(), mjOBJ_ACTUATOR, mjcf_names::kRudder);
@@ -266,7 +265,7 @@ TEST(MjcfBuilderTest, RudderControlRangeIsDeltaMax) {
 
 TEST(MjcfBuilderTest, CommittedModelIsUpToDate) {
   const std::string committed = ReadFile(kModelPath);
-  const std::string generated = BuildMjcf(TableParams());
+  const std::string generated = BuildMjcf(PaperParams());
   ASSERT_FALSE(committed.empty()) << kModelPath << " is missing or empty";
   if (committed != generated) {
     // point at the first differing line

@@ -17,13 +17,12 @@
 #include "render/frame_renderer.h"
 #include "render/render_run.h"
 #include "render/video_encoder.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
 namespace fs = std::filesystem;
-
-Params TestParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // the paper's initial state (Sec. 4), tilted by 0.01 rad (paper frame, z down: 35 km altitude)
 State PaperStart() {
@@ -115,7 +114,7 @@ class RenderTest : public testing::Test {
 };
 
 TEST_F(RenderTest, FramesShowBalloonMarkerSkyAndGround) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   EngineSim sim(p, 0.1);
   sim.SetState(PaperStart());
   sim.SetDelta(0.01);
@@ -169,7 +168,7 @@ TEST_F(RenderTest, FramesShowBalloonMarkerSkyAndGround) {
 
 TEST_F(RenderTest, TexturedStyleRenders) {
   // the model's skybox and checker ground instead of the untextured defaults
-  const Params p = TestParams();
+  const Params p = PaperParams();
   EngineSim sim(p, 0.1);
   sim.SetState(PaperStart());
   FrameStyle style;
@@ -185,7 +184,7 @@ TEST_F(RenderTest, TexturedStyleRenders) {
 }
 
 TEST_F(RenderTest, RudderVisiblyDeflects) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   EngineSim sim(p, 0.1);
   sim.SetState(PaperStart());
   constexpr int kW = 640, kH = 360;
@@ -224,7 +223,7 @@ TEST_F(RenderTest, EncodesShortMp4) {
   if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
   const std::string dir = TempDir();
   const std::string out = dir + "/short.mp4";
-  const Params p = TestParams();
+  const Params p = PaperParams();
   EngineSim sim(p, 0.1);
   sim.SetState(PaperStart());
   sim.SetDelta(0.01);
@@ -271,7 +270,7 @@ TEST_F(RenderTest, EncoderRejectsOddSize) {
 
 TEST_F(RenderTest, RenderRunSamplesSimulatedTime) {
   if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
-  const Params p = TestParams();
+  const Params p = PaperParams();
   EngineSim sim(p, 0.1);
   sim.SetState(PaperStart());
   sim.SetDelta(0.01);

@@ -11,6 +11,7 @@
 #include "sim/interrupt.h"
 #include "sim/run_scenario.h"
 #include "support/scenario_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -205,11 +206,11 @@ TEST(ScenarioRunTest, RodRelationRemovesMostOfThePaperTrackingError) {
 TEST(ScenarioRunTest, DivergenceStopsWithTimeAndKeepsRows) {
   // twice the buoyancy: the balloon climbs at ~6.5 m/s^2 and leaves the 60 km bound after ~90 s
   const auto dir = TempDir("diverge");
-  std::string params = ReadText(std::string(STRATOSAT_MODELS_DIR) + "/params.toml");
+  std::string params = ReadText(PaperParamsPath());
   params.replace(params.find("B = \"balance\""), 13, "B = 88000.0");
   std::ofstream(dir / "params.toml") << params;
   std::string text = PaperScenarioText();
-  const std::string abs = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+  const std::string abs = PaperParamsPath();
   text.replace(text.find(abs), abs.size(), (dir / "params.toml").string());
   const Scenario sc = LoadScenario(WriteScenario(dir, text));
   const RunResult r = RunTo(sc, "mujoco", dir / "out");

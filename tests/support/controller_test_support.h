@@ -1,18 +1,12 @@
-// Shared set-up of the controller tests: the committed parameters and a state near the paper's
-// operating point in the middle of the maneuver.
+// Shared set-up of the controller tests: a state near the paper's operating point in the middle of
+// the maneuver (the parameters are support/test_params.h's PaperParams()).
 #ifndef STRATOSAT_TESTS_SUPPORT_CONTROLLER_TEST_SUPPORT_H_
 #define STRATOSAT_TESTS_SUPPORT_CONTROLLER_TEST_SUPPORT_H_
 
-#include <string>
-
-#include "model/params.h"
 #include "model/state.h"
+#include "support/test_params.h"
 
 namespace stratosat {
-
-inline Params TestParams() {
-  return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml");
-}
 
 // mid-maneuver (t = 4800 s of the paper scenario, rounded from its timeseries.csv), with the
 // tracking error, tether angle error and yaw rate enlarged so every term of the laws matters

@@ -19,6 +19,7 @@
 #include "analytic/lagrange_model.h"
 #include "model/params.h"
 #include "mujoco/engine_sim.h"
+#include "support/test_params.h"
 #include "validation/validation.h"
 
 namespace stratosat {
@@ -29,8 +30,6 @@ constexpr unsigned kSeedOperating = 20140601;
 constexpr unsigned kSeedWide = 20140602;
 constexpr double kDt = 0.1;           // the paper scenario's RK4 step [s]
 constexpr double kDuration = 2000.0;  // [s]
-
-Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // a measured value as text for RecordProperty (std::to_string would print 1e-15 as 0.000000)
 std::string Sci(double x) {
@@ -49,7 +48,7 @@ void Report(const std::string& name, double value) {
 // term by term at random states
 
 TEST(EngineVsAnalyticTest, PointwiseAtOperatingAngles) {
-  const PointwiseErrors e = ComparePointwise(TableParams(), kNumStates, 0.02, kSeedOperating);
+  const PointwiseErrors e = ComparePointwise(PaperParams(), kNumStates, 0.02, kSeedOperating);
   std::cout << "pointwise, " << kNumStates << " states, |angles| <= 0.02 rad, |delta| <= 0.1:\n";
   Report("mass_matrix_max_rel_err", e.mass_matrix);
   Report("bias_max_rel_err", e.bias);
@@ -75,7 +74,7 @@ TEST(EngineVsAnalyticTest, PointwiseAtOperatingAngles) {
 }
 
 TEST(EngineVsAnalyticTest, PointwiseAtLargeAngles) {
-  const PointwiseErrors e = ComparePointwise(TableParams(), kNumStates, 0.5, kSeedWide);
+  const PointwiseErrors e = ComparePointwise(PaperParams(), kNumStates, 0.5, kSeedWide);
   std::cout << "pointwise, " << kNumStates << " states, |angles| <= 0.5 rad, |delta| <= 0.1:\n";
   Report("mass_matrix_max_rel_err", e.mass_matrix);
   Report("bias_max_rel_err", e.bias);
@@ -93,7 +92,7 @@ TEST(EngineVsAnalyticTest, PointwiseAtLargeAngles) {
 // trajectories
 
 TEST(EngineVsAnalyticTest, OpenLoopTrajectory) {
-  const TrajectoryErrors e = CompareOpenLoop(TableParams(), TiltedStart(), 0.01, kDuration, kDt);
+  const TrajectoryErrors e = CompareOpenLoop(PaperParams(), TiltedStart(), 0.01, kDuration, kDt);
   std::cout << "open loop " << kDuration << " s, delta = 0.01 rad, tilted start, RK4 dt = " << kDt
             << " s (max over all steps):\n";
   Report("open_loop_max_abs_dx_m", e.max_abs_dx_m);
@@ -117,7 +116,7 @@ TEST(EngineVsAnalyticTest, OpenLoopTrajectory) {
 // the engine alone, aero off
 
 TEST(EngineVsAnalyticTest, PendulumPeriodMatchesClosedForm) {
-  const PendulumResult r = PendulumPeriod(TableParams(), 1e-4, kDuration, kDt);
+  const PendulumResult r = PendulumPeriod(PaperParams(), 1e-4, kDuration, kDt);
   std::cout << "pendulum (aero off, beta0 = 1e-4 rad, " << kDuration << " s):\n";
   Report("pendulum_period_s", r.period_s);
   Report("pendulum_period_closed_form_s", r.closed_form_s);
@@ -130,7 +129,7 @@ TEST(EngineVsAnalyticTest, PendulumPeriodMatchesClosedForm) {
 }
 
 TEST(EngineVsAnalyticTest, EnergyAndCentreOfInertiaConserved) {
-  const Params p = TableParams();
+  const Params p = PaperParams();
   ASSERT_TRUE(p.B_is_balance);
   const ConservationResult r = Conservation(p, kDuration, kDt);
   std::cout << "conservation (aero off, tilted start at rest, " << kDuration << " s, B = W):\n";
@@ -156,7 +155,7 @@ TEST(EngineVsAnalyticTest, EnergyAndCentreOfInertiaConserved) {
 
 TEST(EngineVsAnalyticTest, RoundedBuoyancyMakesTheCentreOfInertiaClimb) {
   // contrast case: Table 1's rounded B = 44040 N instead of the exact balance 44039.675 N
-  Params p = TableParams();
+  Params p = PaperParams();
   p.B = 44040.0;
   p.B_is_balance = false;
   const ConservationResult r = Conservation(p, kDuration, kDt);
@@ -189,7 +188,7 @@ TEST(EngineVsAnalyticTest, MassMatrixComparisonCatchesAOnePercentParameterError)
   // the engine with Table 1, the analytic model with J_z 1 % too large: the comparison must see it
   // at every state (an inexact MJCF, e.g. a yaw hinge about the tether's axis, shows up the same
   // way: a term of H differs by far more than rounding)
-  const Params p = TableParams();
+  const Params p = PaperParams();
   Params wrong = p;
   wrong.J_z *= 1.01;
   EngineSim sim(p, kDt);
