@@ -61,13 +61,16 @@ TEST(BalloonTrackingTest, SignAndPaperVersusRod) {
   const TetherReference r = BalloonTracking(p, c, traj, 0, s.q, s.qd);
   // y > y_d: the tether must pull north (T_y < 0), so the sail sits north of the balloon, beta < 0
   EXPECT_LT(r.beta_d, 0);
-  // T_y = M k_p1 e exactly (no drag, no velocity error): beta_d = atan(M k_p1 e / W)
-  const double M = p.m_B + p.m_added, W = p.m_T * p.g_T + p.m_S * p.g_S;
-  EXPECT_NEAR(r.beta_d, std::atan(M * c.k_p1 * (-100) / W), 1e-15);
+  // by hand, T_y = M k_p1 e exactly (no drag, no velocity error):
+  //   T_y = (4430 + 2215) * 1e-4 * (-100) = -66.45 N,
+  //   eq. (6) as printed: W = 22.5 * 9.718 + 90 * 9.740 = 1095.255 N,
+  //     beta_d = atan(-66.45 / 1095.255) = atan(-0.06067080269) = -0.06059652468 rad;
+  //   rod: W = 22.5 * 9.718 / 2 + 90 * 9.740 = 985.9275 N,
+  //     beta_d = atan(-66.45 / 985.9275) = atan(-0.06739846490) = -0.06729668845 rad.
+  // 1e-10 rad: the hand values' 10 digits (the double evaluation is ~1e-17 rad off)
+  EXPECT_NEAR(r.beta_d, -0.06059652468, 1e-10);
   c.tether_relation = ControllerConfig::TetherRelation::kRod;
-  const double W_rod = p.m_T * p.g_T / 2 + p.m_S * p.g_S;
-  EXPECT_NEAR(BalloonTracking(p, c, traj, 0, s.q, s.qd).beta_d,
-              std::atan(M * c.k_p1 * (-100) / W_rod), 1e-15);
+  EXPECT_NEAR(BalloonTracking(p, c, traj, 0, s.q, s.qd).beta_d, -0.06729668845, 1e-10);
 }
 
 TEST(BalloonTrackingTest, FeedforwardNoneZeroesDerivatives) {

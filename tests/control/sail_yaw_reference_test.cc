@@ -66,11 +66,24 @@ TEST(SailYawReferenceTest, Equation15) {
   const ControllerConfig c;
   const State s = MidManeuverState();
   const DesignPoint d = EvaluateDesignPoint(model, c, Trajectory(), 4800, s.q, s.qd);
-  const AeroLoads a = model.Aero(s.q, s.qd, 0);
-  // eq. (15) and, equivalently, the sail force law at psi = psi_d: A_S_bar = -Q_S S_S C_SC beta_S
-  // with beta_S = atan2(b, a) - psi_d reproduces A_S^d (same arithmetic: 1e-12 relative)
-  const double beta_S = std::atan2(a.b, a.a) - d.psi_d;
-  EXPECT_NEAR(-a.Q_S * p.S_S * p.C_SC * beta_S, d.demand.A_S_d, 1e-12 * std::fabs(d.demand.A_S_d));
+  // eq. (15) inverts the sail's force law: turned to psi_d, the sail gets the demanded side force.
+  // The oracle is the aerodynamic law itself (model/aero.h, what the engines apply) at the state
+  // with psi = psi_d: its force A_S is perpendicular to the airflow, and its signed size along the
+  // design model's direction, the airflow's left normal -(sin, -cos)(airflow angle) (= +y for an
+  // airflow along +x), is A_S_bar = A_S^d
+  State turned = s;
+  turned.q[kPsi] = d.psi_d;
+  const AeroLoads a = model.Aero(turned.q, turned.qd, 0);
+  const double flow = std::atan2(a.b, a.a);
+  const double side = -(a.A_S[0] * std::sin(flow) - a.A_S[1] * std::cos(flow));
+  std::cout << "A_S^d = " << d.demand.A_S_d << " N; the sail at psi_d = " << d.psi_d << " rad gets "
+            << side << " N\n";
+  // a few operations on both sides (psi_d = flow + A_S^d / (C_SC Q_S S_S), then beta_S = psi_d's
+  // offset from the flow again): rounding of the angles ~1e-16 rad against
+  // beta_S = A_S^d / (C_SC Q_S S_S) ~ 0.4 rad here, so ~1e-15 relative; 1e-12 leaves a margin
+  EXPECT_NEAR(side, d.demand.A_S_d, 1e-12 * std::fabs(d.demand.A_S_d));
+  EXPECT_NEAR(a.A_S[0] * std::cos(flow) + a.A_S[1] * std::sin(flow), 0.0,
+              1e-12 * std::fabs(d.demand.A_S_d));  // no component along the airflow
 }
 
 TEST(SailYawReferenceTest, NoFeedforwardGivesZeroDerivatives) {

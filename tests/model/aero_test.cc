@@ -73,10 +73,24 @@ TEST(AeroTest, SailSideslipSignAndForceDirection) {
 
 TEST(AeroTest, SideslipRelativeToSailAxis) {
   const Params p = PaperParams();
-  // the same airflow seen from a sail yawed by psi: beta_S = atan2(b, a) - psi
-  const double psi = 0.2;
+  // the same airflow seen from a sail yawed by psi: beta_S is the airflow's angle in the sail's
+  // own axes x_S = (cos psi, sin psi), y_S = (-sin psi, cos psi), i.e. atan2 of the airflow's
+  // components along them (the code takes the difference of two ground-frame angles instead)
+  const double psi = 0.2, a = 5.0, b = 2.0;
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, psi, 0.0);
-  EXPECT_NEAR(f.beta_S, std::atan2(2.0, 5.0) - psi, kRelTol);
+  const double along = a * std::cos(psi) + b * std::sin(psi);
+  const double across = -a * std::sin(psi) + b * std::cos(psi);
+  EXPECT_NEAR(f.beta_S, std::atan2(across, along), kRelTol);
+  // symmetry: turning the airflow and the sail together by any angle leaves beta_S and |A_S|
+  // unchanged and turns A_S with them (a few eps: the rotated inputs are rounded)
+  for (double turn : {0.7, -2.0, 3.0}) {
+    const double c = std::cos(turn), s = std::sin(turn);
+    const Vec3 v_S = {p.V20 + c * a - s * b, s * a + c * b, 0.0};
+    const AeroLoads g = ComputeAero(p, {0.0, 0.0, 0.0}, v_S, psi + turn, 0.0);
+    EXPECT_NEAR(g.beta_S, f.beta_S, 1e-13) << turn;
+    EXPECT_NEAR(g.A_S[0], c * f.A_S[0] - s * f.A_S[1], 1e-13 * Norm2(f.A_S)) << turn;
+    EXPECT_NEAR(g.A_S[1], s * f.A_S[0] + c * f.A_S[1], 1e-13 * Norm2(f.A_S)) << turn;
+  }
 }
 
 TEST(AeroTest, RudderForceZeroAtZeroIncidence) {
@@ -85,17 +99,29 @@ TEST(AeroTest, RudderForceZeroAtZeroIncidence) {
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, 2.0, 0.0}, 0.1, -f0.beta_S);
   EXPECT_EQ(f.A_R[0], 0.0);
   EXPECT_EQ(f.A_R[1], 0.0);
-  // the per-unit-incidence coefficients stay: |(A_R1, A_R2)| = Q_S S_R C_RC
-  EXPECT_NEAR(std::hypot(f.A_R1, f.A_R2), f.Q_S * p.S_R * p.C_RC, kRelTol * f.Q_S * p.S_R * p.C_RC);
+  // the per-unit-incidence coefficients stay: |(A_R1, A_R2)| = Q_S S_R C_RC, by hand
+  // 0.12267 Pa * 2 m^2 * 2 pi = 1.5415166833 N/rad (Q_S as in SailDynamicPressureHandValue)
+  const double per_rad = 0.12267 * 2.0 * 2.0 * M_PI;
+  EXPECT_NEAR(std::hypot(f.A_R1, f.A_R2), per_rad, kRelTol * per_rad);
 }
 
 TEST(AeroTest, RudderForceIsPerUnitTimesIncidence) {
   const Params p = PaperParams();
   const double delta = 0.07;
   const AeroLoads f = ComputeAero(p, {0.0, 0.0, 0.0}, {10.0, -3.0, 0.0}, -0.3, delta);
-  const double inc = delta + f.beta_S;
-  EXPECT_NEAR(f.A_R[0], f.A_R1 * inc, kRelTol * std::abs(f.A_R1));
-  EXPECT_NEAR(f.A_R[1], f.A_R2 * inc, kRelTol * std::abs(f.A_R2));
+  // by hand: (a, b) = (10 - 5, -3) m/s, Q_S = 0.5 * 0.00846 * 34 = 0.14382 Pa, airflow angle
+  // atan2(-3, 5) = -0.5404195003 rad, beta_S = -0.5404195003 + 0.3 = -0.2404195003 rad,
+  // incidence 0.07 - 0.2404195003 = -0.1704195003 rad; per unit incidence
+  // Q_S S_R C_RC = 0.14382 * 2 * 2 pi = 1.807295422 N/rad along (sin, -cos)(airflow angle)
+  // = (-3, -5) / sqrt(34) = (-0.5144957554, -0.8574929257):
+  //   (A_R1, A_R2) = (-0.9298458233, -1.549743039) N/rad,
+  //   A_R = -0.1704195003 (A_R1, A_R2) = (0.1584638605, 0.2641064342) N.
+  // 10 significant digits: 1e-9 relative covers their rounding
+  EXPECT_NEAR(f.beta_S, -0.2404195003, 1e-9);
+  EXPECT_NEAR(f.A_R1, -0.9298458233, 1e-9);
+  EXPECT_NEAR(f.A_R2, -1.549743039, 1e-9 * 1.55);
+  EXPECT_NEAR(f.A_R[0], 0.1584638605, 1e-9);
+  EXPECT_NEAR(f.A_R[1], 0.2641064342, 1e-9);
   // rudder and sail forces are parallel (same direction law
   // [sin(psi + beta_S), -cos(psi + beta_S)])
   const double cross = f.A_R1 * f.A_S[1] - f.A_R2 * f.A_S[0];
@@ -144,12 +170,18 @@ TEST(AeroTest, SailOffsetRotation) {
   EXPECT_NEAR(r1[0], 0.0, 1e-15);  // cos(pi/2) in double is 6e-17
   EXPECT_NEAR(r1[1], 2.0, 1e-15);
   EXPECT_EQ(r1[2], 0.5);
-  // general psi: R_z(psi) [x, 0, z] = (x cos psi, x sin psi, z), length preserved
+  // general psi: a rotation about z, so the length is kept and a point behind O_S (x < 0) lies in
+  // the direction psi + pi, opposite to the sail axis x_S (a few eps of 3.43 m and of pi)
   const double psi = 0.3, x = -3.43;
   const Vec3 r2 = SailOffset(psi, x, 0.0);
-  EXPECT_NEAR(r2[0], x * std::cos(psi), 1e-15);
-  EXPECT_NEAR(r2[1], x * std::sin(psi), 1e-15);
   EXPECT_NEAR(std::hypot(r2[0], r2[1]), std::abs(x), 1e-14);
+  EXPECT_NEAR(std::atan2(r2[1], r2[0]), psi - M_PI, 1e-14);
+  // and turning by psi1 then by psi2 is turning by psi1 + psi2 (composition of rotations): the
+  // offset at psi1 + psi2 is the offset at psi1 turned by psi2
+  const double psi2 = -1.1;
+  const Vec3 r3 = SailOffset(psi + psi2, x, 0.0);
+  EXPECT_NEAR(r3[0], std::cos(psi2) * r2[0] - std::sin(psi2) * r2[1], 1e-14);
+  EXPECT_NEAR(r3[1], std::sin(psi2) * r2[0] + std::cos(psi2) * r2[1], 1e-14);
 }
 
 }  // namespace
