@@ -19,7 +19,7 @@ stratosat_test(model/aero_test stratosat_model)
 stratosat_test(analytic/lagrange_model_test stratosat_analytic)
 stratosat_test(mujoco/mjcf_builder_test stratosat_mujoco)
 stratosat_test(mujoco/engine_model_test stratosat_mujoco)
-stratosat_test(mujoco/force_callbacks_test stratosat_mujoco)
+stratosat_test(mujoco/force_callbacks_test stratosat_mujoco stratosat_analytic)
 stratosat_test(validation/engine_vs_analytic_test stratosat_validation)
 
 # hierarchical controller, one test file per level

@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "analytic/lagrange_model.h"
 #include "control/rudder_policy.h"
 #include "model/params.h"
 #include "model/state.h"
@@ -228,15 +229,15 @@ TEST(ForceCallbacksTest, RudderForceVanishesAtZeroIncidence) {
     return mx;
   };
   const double at_zero = rudder_qfrc(-beta_S), off = rudder_qfrc(-beta_S + 0.05);
-  // through EngineSim: delta = -beta_S gives A_R = 0 and Q = Q(balloon + sail) alone
+  // through EngineSim: delta = -beta_S gives A_R = 0 and Q = Q(balloon + sail) alone; the oracle
+  // is the analytic model's generalized force (virtual work written out, lagrange_model.cc), at
+  // the same state and deflection
   sim.SetDelta(-beta_S);
   const AeroLoads a = sim.Aero();
-  std::vector<mjtNum> body(sim.model()->nv, 0.0);
-  mj_forward(sim.model(), d);
-  ApplyBodyAero(sim.model(), d, *ctx, body.data());
   const Vec6 Q = sim.GeneralizedForce();
-  const Mat86 G = PaperToEngineMap(sim.index());
-  const Vec6 Q_body = G.transpose() * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(body.data());
+  const LagrangeModel model(sim.params());
+  const State st = sim.GetState();
+  const Vec6 Q_analytic = model.GeneralizedForce(st.q, st.qd, -beta_S);
   std::cout << "beta_S = " << beta_S << " rad; rudder max |qfrc| at delta = -beta_S: " << at_zero
             << ", at delta = -beta_S + 0.05: " << off << "; A_R = (" << a.A_R[0] << ", " << a.A_R[1]
             << ")\n";
@@ -248,7 +249,15 @@ TEST(ForceCallbacksTest, RudderForceVanishesAtZeroIncidence) {
   // and non-zero off zero incidence: Q_S S_R C_RC 0.05 = 1.7 N, times the 15 km lever arm in the
   // tether angles' components (2.5e4 N m)
   EXPECT_GT(off, 1.0);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(Q[i], Q_body[i]) << i;  // adding an exact 0 changes nothing
+  // engine and analytic model agree to rounding: measured |dQ_i| <= 2.6e-16 |Q_i|; 2e-13 |Q_i|
+  // (1000x) allows another compiler's or libm's rounding, 1e-12 (N or N m) is the floor for the
+  // components that are exactly zero at this state (no airflow across x); a wrong lever arm, sign
+  // or a rudder force left at zero incidence would be O(1) relative
+  for (int i = 0; i < 6; ++i) {
+    std::cout << "Q[" << i << "] engine " << Q[i] << ", analytic " << Q_analytic[i] << "\n";
+    EXPECT_NEAR(Q[i], Q_analytic[i], 2e-13 * std::fabs(Q_analytic[i]) + 1e-12) << i;
+  }
+  EXPECT_GT(std::fabs(Q_analytic[kBeta]), 1e4);  // the sail's force acts: not a vacuous comparison
 }
 
 // a rudder policy that records its calls and returns a different delta each time
