@@ -54,23 +54,27 @@ TEST(EngineVsAnalyticTest, PointwiseAtOperatingAngles) {
   Report("bias_max_rel_err", e.bias);
   Report("generalized_force_max_rel_err", e.generalized_force);
   Report("qacc_max_rel_err", e.qacc);
-  // H: a same-state comparison of two exact formulas, so only rounding separates them. MuJoCo's
-  // composite-inertia algorithm works with inertias about points up to l = 15 km away: entries of
-  // m_S l^2 ~ 2e10 kg m^2 must cancel to leave J_z = 227 kg m^2. With the light yaw body of the
-  // builder the cancellation does not reach J_z and the error is a few eps; 1e-10 (~5e5 eps)
-  // bounds the rounding of sums of 1e10-sized terms normalised by sqrt(H_ii H_jj).
-  EXPECT_LE(e.mass_matrix, 1e-10);
+  // Every bound of this file is about 1000x what was measured (Release build, GCC 12, glibc,
+  // MuJoCo 2.2.2; the figure is given with each), rounded: the two models are exact, so only
+  // rounding separates them, and 1000x leaves room for another compiler's, libm's or standard
+  // library's rounding (std::uniform_real_distribution, and so the random states, is
+  // implementation-defined) and for the sanitizer build, while any modelling error fails: a wrong
+  // term of H, n or Q is >= 1e-4 relative at these states, a wrong lever arm or sign O(1), and the
+  // cancellation of a heavy yaw body (mjcf_builder.h) 1.1e-8.
+  //
+  // H: MuJoCo's composite-inertia algorithm works with inertias about points up to l = 15 km
+  // away, entries of m_S l^2 ~ 2e10 kg m^2 next to J_z = 227 kg m^2; with the light yaw body the
+  // cancellation does not reach J_z. Measured 1.2e-15.
+  EXPECT_LE(e.mass_matrix, 1e-12);
   // n: Coriolis terms from MuJoCo's recursive Newton-Euler at the bodies' centres of mass, gravity
-  // and buoyancy subtracted; rounding of terms up to K = 1.5e7 N m against the D^(-1/2) norm of n
-  // (which is dominated by the same K): 1e-9 leaves orders of magnitude for rounding while any
-  // wrong term (>= 1e-4 relative at these rates) fails
-  EXPECT_LE(e.bias, 1e-9);
-  // Q and q'': the same force law evaluated on MuJoCo's kinematics (velocity of O_S from a spatial
-  // velocity 15 km from the balloon, rounding ~ eps l omega / V_S), and q'' through MuJoCo's
-  // constraint solver with the level hinges' soft equality (impedance 0.9999); 1e-8 is the
-  // foundation issue's bound, a wrong lever arm or sign is O(1)
-  EXPECT_LE(e.generalized_force, 1e-8);
-  EXPECT_LE(e.qacc, 1e-8);
+  // and buoyancy subtracted, against terms up to K = 1.5e7 N m. Measured 9.6e-14.
+  EXPECT_LE(e.bias, 1e-10);
+  // Q: the same force law on MuJoCo's kinematics (the velocity of O_S from a spatial velocity
+  // 15 km from the balloon, rounding ~ eps l omega / V_S). Measured 1.7e-15.
+  EXPECT_LE(e.generalized_force, 2e-12);
+  // q'': through MuJoCo's constraint solver with the level hinges' soft equality (impedance
+  // 0.9999). Measured 3.2e-14.
+  EXPECT_LE(e.qacc, 3e-11);
 }
 
 TEST(EngineVsAnalyticTest, PointwiseAtLargeAngles) {
@@ -80,12 +84,13 @@ TEST(EngineVsAnalyticTest, PointwiseAtLargeAngles) {
   Report("bias_max_rel_err", e.bias);
   Report("generalized_force_max_rel_err", e.generalized_force);
   Report("qacc_max_rel_err", e.qacc);
-  // H at large tilt: the foundation issue's 1e-8. A yaw body that carried the sail's mass lost J_z
-  // to cancellation at 1.1e-8 here (mjcf_builder.h); this bound would catch that design
-  EXPECT_LE(e.mass_matrix, 1e-8);
-  EXPECT_LE(e.bias, 1e-9);               // as at operating angles
-  EXPECT_LE(e.generalized_force, 1e-8);  // as at operating angles
-  EXPECT_LE(e.qacc, 1e-8);               // as at operating angles
+  // about 1000x the measurements, for the reasons given at operating angles. H at large tilt: a
+  // yaw body that carried the sail's mass lost J_z to cancellation at 1.1e-8 here
+  // (mjcf_builder.h); measured 4.5e-15
+  EXPECT_LE(e.mass_matrix, 5e-12);
+  EXPECT_LE(e.bias, 1e-11);               // measured 7.1e-15
+  EXPECT_LE(e.generalized_force, 2e-11);  // measured 1.5e-14
+  EXPECT_LE(e.qacc, 5e-12);               // measured 5.4e-15
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -101,15 +106,19 @@ TEST(EngineVsAnalyticTest, OpenLoopTrajectory) {
   Report("open_loop_max_abs_dbeta_rad", e.max_abs_dbeta_rad);
   Report("open_loop_max_abs_dpsi_rad", e.max_abs_dpsi_rad);
   Report("open_loop_max_constraint_violation_rad", e.max_constraint_violation_rad);
-  // Both integrate the same ODE with the same RK4 step, so their truncation errors agree to leading
-  // order and the difference is the pointwise error (<= 1e-8 relative, above) carried through 20000
-  // steps of a stable, damped system; the bounds are the foundation issue's and grow with the
-  // simulated time: 1e-6 m of y (which moves by ~1 km) and 1e-10 rad of beta (which swings ~1e-2)
-  EXPECT_LE(e.max_abs_dy_m, 1e-6);
-  EXPECT_LE(e.max_abs_dbeta_rad, 1e-10);
+  // Both integrate the same ODE with the same RK4 step, so their truncation errors agree and the
+  // difference is the pointwise rounding (above) carried through 20000 steps of a stable, damped
+  // system: the measured differences are a few ulps of each coordinate (x ~ 6e4 m: 7.3e-12 m,
+  // y ~ 1e3 m: 2.3e-13 m). Bounds about 1000x the measurement (reasons as for the pointwise
+  // comparison); a modelling error of 1e-8 relative in Q alone would move y by ~1e-5 m
+  EXPECT_LE(e.max_abs_dx_m, 1e-8);         // measured 7.3e-12 m
+  EXPECT_LE(e.max_abs_dy_m, 2e-10);        // measured 2.3e-13 m
+  EXPECT_LE(e.max_abs_dalpha_rad, 4e-14);  // measured 4.0e-17 rad
+  EXPECT_LE(e.max_abs_dbeta_rad, 5e-14);   // measured 5.3e-17 rad (beta swings ~1e-2 rad)
+  EXPECT_LE(e.max_abs_dpsi_rad, 1e-12);    // measured 1.1e-15 rad
   // the level hinges follow the tether angles through a stiff soft constraint started exactly
-  // satisfied: its residual stays at rounding level, 1e-12 rad ~ 1e4 eps
-  EXPECT_LT(e.max_constraint_violation_rad, 1e-12);
+  // satisfied: its residual stays at rounding level. Measured 2.4e-17 rad; 1000x
+  EXPECT_LT(e.max_constraint_violation_rad, 2e-14);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -121,9 +130,11 @@ TEST(EngineVsAnalyticTest, PendulumPeriodMatchesClosedForm) {
   Report("pendulum_period_s", r.period_s);
   Report("pendulum_period_closed_form_s", r.closed_form_s);
   Report("pendulum_period_rel_err", r.rel_err);
-  // sources: the amplitude correction beta0^2 / 16 ~ 6e-10, RK4's phase error (omega dt)^4 / 120
-  // ~ 4e-13 (omega = 0.026 rad/s), linear interpolation of each crossing ~ 1e-11 of a period;
-  // 1e-6 is the foundation issue's bound. A fixed pivot instead of a free balloon is 8e-3 off
+  // measured 6.4e-10: not rounding but the closed form's small-amplitude limit, the amplitude
+  // correction beta0^2 / 16 = 6.25e-10, plus RK4's phase error (omega dt)^4 / 120 ~ 4e-13
+  // (omega = 0.026 rad/s) and the linear interpolation of each crossing ~ 1e-11 of a period.
+  // 1e-6 (the foundation issue's bound) is ~1600x the measurement; a fixed pivot instead of a free
+  // balloon is 8e-3 off, a 1e-4 error of I_eff or K 5e-5
   EXPECT_LE(r.rel_err, 1e-6);
   EXPECT_GT(r.period_s, 0.0);
 }
@@ -137,20 +148,25 @@ TEST(EngineVsAnalyticTest, EnergyAndCentreOfInertiaConserved) {
   Report("com_altitude_drift_m", r.com_altitude_drift_m);
   Report("balloon_altitude_excursion_m", r.balloon_altitude_excursion_m);
   // energy relative to the swing energy V0 - V_eq ~ 1.5e3 J: RK4's own drift is ~ (omega dt)^6
-  // per step, negligible; the floor is the rounding of the ground-referenced potential
-  // |V| ~ B h ~ 1.5e9 J, eps |V| / 1.5e3 J ~ 2e-10 per evaluation. 1e-9 is the foundation issue's
-  // bound. Measured: 4.3e-10 after 10 s, 5.3e-10 after 2000 s, the same at dt = 0.05 and 0.2 s:
-  // a rounding floor, not integration drift
+  // per step, ~4e-14 over the run; the potential is evaluated relative to the balloon (no
+  // cancellation of 1e9 J terms, engine_sim.cc), so what remains is the rounding of the state.
+  // Measured 7.6e-12. The bound stays at the foundation issue's required 1e-9 (130x the
+  // measurement, tighter than the 1000x of the other bounds: a requirement is not loosened)
   EXPECT_LE(r.energy_drift_rel, 1e-9);
   // no net vertical force with the exact balance: the centre of inertia (balloon weighted with
-  // m_B + m') cannot move; 1 mm is the foundation issue's bound, rounding of 3.5e4 m is ~1e-11 m
-  EXPECT_LE(r.com_altitude_drift_m, 1e-3);
+  // m_B + m') cannot move. Measured 2.8e-10 m (a few ulps of 3.5e4 m, 7e-12 m each, accumulated
+  // over 20000 steps); 1000x. The rounded buoyancy of the next test moves it by 96 m
+  EXPECT_LE(r.com_altitude_drift_m, 3e-7);
   // the balloon itself moves (the sail rises and falls as the tether swings through vertical):
-  // physical, bounded by the kinematic amplitude (M_e l / M_T)(1 - cos(0.01)^2) = 0.0225 m, plus
-  // the 1 mm of the invariant
+  // physical, the kinematic amplitude (M_e l / M_T)(1 - cos(0.01)^2) = 0.0225 m. Above it only by
+  // the drift of the invariant: measured +2.6e-11 m, bound 1000x. Below it by the sampling: the
+  // swing passes vertical between two steps, at most dt / 2 = 0.05 s away, where the tilt is
+  // theta = 0.0141 rad * omega * 0.05 s = 1.85e-5 rad and the altitude short by
+  // (M_e l / M_T) theta^2 / 2 = 225 m * 1.7e-10 = 3.9e-8 m: bound 4e-8 m
   const double amplitude = p.EndMass() * p.l / p.TotalMass() * (1.0 - std::pow(std::cos(0.01), 2));
   Report("balloon_altitude_kinematic_amplitude_m", amplitude);
-  EXPECT_LT(r.balloon_altitude_excursion_m, amplitude + 1e-3);
+  EXPECT_LT(r.balloon_altitude_excursion_m, amplitude + 3e-8);
+  EXPECT_GT(r.balloon_altitude_excursion_m, amplitude - 4e-8);
 }
 
 TEST(EngineVsAnalyticTest, RoundedBuoyancyMakesTheCentreOfInertiaClimb) {
@@ -173,12 +189,12 @@ TEST(EngineVsAnalyticTest, RoundedBuoyancyMakesTheCentreOfInertiaClimb) {
   Report("com_altitude_drift_expected_m", expected);
   Report("com_altitude_drift_rel_err", rel);
   EXPECT_NEAR(F, 0.325, 1e-9);  // Table 1 rounding; float error ~ ulp(44040) = 7e-12 N
-  // the conservation check above (1 mm) would fail by five orders of magnitude
+  // the conservation check above (3e-7 m) would fail by nine orders of magnitude
   EXPECT_GT(r.com_altitude_drift_m, 1.0);
-  // within 1 %: the foundation issue's bound for a hand calculation. The motion of the centre of
-  // inertia is exactly parabolic and RK4 integrates a constant acceleration exactly, so the
-  // measured agreement is far better (rounding only)
-  EXPECT_LT(rel, 0.01);
+  // The motion of the centre of inertia is exactly parabolic and RK4 integrates a constant
+  // acceleration exactly, so only rounding separates it from the hand value: measured 7.4e-12
+  // relative, bound 1000x (the foundation issue asked for 1 %)
+  EXPECT_LT(rel, 1e-8);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -208,7 +224,8 @@ TEST(EngineVsAnalyticTest, MassMatrixComparisonCatchesAOnePercentParameterError)
   // expected |dH_66| / H_66 = 0.01 / 1.01 = 9.9e-3 at every state; 1e-3 is 1e7 times the
   // comparison's own error (above) and 10 times below the injected error
   EXPECT_GT(min_err, 1e-3);
-  EXPECT_NEAR(min_err, 0.01 / 1.01, 1e-6);  // the H_66 entry alone: J_z / (1.01 J_z) - rounding
+  // the H_66 entry alone, |J_z - 1.01 J_z| / (1.01 J_z): measured 1.1e-15 from it, bound 1000x
+  EXPECT_NEAR(min_err, 0.01 / 1.01, 1e-12);
 }
 
 }  // namespace
