@@ -3,15 +3,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# stratosat_test(folder/name lib...): tests/folder/name.cc linked with the given libraries
+# stratosat_test(folder/name [ONE_PROCESS] lib...): tests/folder/name.cc linked with the given
+# libraries. Each test case is its own ctest test (and process), or with ONE_PROCESS the whole
+# binary is one, so that its cases share what it computes once per process (the 10000 s paper runs)
 function(stratosat_test path)
+  cmake_parse_arguments(ARG "ONE_PROCESS" "" "" ${ARGN})
   get_filename_component(name ${path} NAME)
   add_executable(${name} ${path}.cc)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE STRATOSAT_MODELS_DIR="${STRATOSAT_MODELS_DIR}"
                                              STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 stratosat_test(model/params_test stratosat_model)
@@ -33,7 +40,7 @@ stratosat_test(io/scenario_test stratosat_sim)
 # every input under fuzz/regressions/ and fuzz/corpus/ through the fuzzer's own function
 stratosat_test(io/fuzz_regression_test stratosat_sim)
 target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/fuzz)
-stratosat_test(sim/scenario_run_test stratosat_sim)
+stratosat_test(sim/scenario_run_test ONE_PROCESS stratosat_sim)
 
 stratosat_test(render/render_test stratosat_render)
 # tools/plot_fig2.py, with a Python that has matplotlib (the pyenv python3 on PATH has none)

@@ -4,9 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "sim/interrupt.h"
 #include "sim/run_scenario.h"
@@ -26,42 +30,86 @@ RunResult RunTo(const Scenario& sc, const std::string& engine, const std::filesy
   return RunScenario(sc, engine, out);
 }
 
-class PaperScenario : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(TempDir("paper"));
-    summary_ =
-        new nlohmann::json(RunTo(LoadScenario(PaperScenarioPath()), "mujoco", *dir_).summary);
-  }
-  static void TearDownTestSuite() {
-    std::filesystem::remove_all(*dir_);
-    delete dir_;
-    delete summary_;
-  }
-  static std::filesystem::path* dir_;
-  static nlohmann::json* summary_;
+// The 10000 s paper scenario with its outputs, run once per test process for each engine and
+// shared by the tests below (ctest runs this binary as one process: tests/CMakeLists.txt)
+struct PaperRun {
+  nlohmann::json summary;
+  std::string csv;                      // timeseries.csv
+  std::vector<std::string> file_names;  // what the run left in its output folder
 };
-std::filesystem::path* PaperScenario::dir_ = nullptr;
-nlohmann::json* PaperScenario::summary_ = nullptr;
+
+PaperRun RunPaper(const std::string& engine) {
+  const auto dir = TempDir("paper_" + engine);
+  PaperRun r;
+  r.summary = RunTo(LoadScenario(PaperScenarioPath()), engine, dir).summary;
+  r.csv = ReadText((dir / "timeseries.csv").string());
+  for (const auto& f : std::filesystem::directory_iterator(dir)) {
+    r.file_names.push_back(f.path().filename().string());
+  }
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+const PaperRun& MujocoPaperRun() {
+  static const PaperRun r = RunPaper("mujoco");
+  return r;
+}
+
+const PaperRun& AnalyticPaperRun() {
+  static const PaperRun r = RunPaper("analytic");
+  return r;
+}
+
+// the rows of a timeseries.csv as numbers (the header dropped; "nan" reads as NaN)
+std::vector<std::vector<double>> Rows(const std::string& csv) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string f;
+    while (std::getline(fields, f, ',')) row.push_back(std::stod(f));
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 TEST(ScenarioRunTest, ClosedLoopEngineVersusAnalyticFullScenario) {
-  // the same controller class drives both; same RK4 step, same control instants
-  const Scenario sc = LoadScenario(PaperScenarioPath());
-  ScenarioRun engine(sc, "mujoco"), analytic(sc, "analytic");
-  double dy = 0, dbeta = 0, ddelta = 0;
-  while (!engine.done()) {
-    const Sample a = engine.Step(), b = analytic.Step();
-    dy = std::max(dy, std::fabs(a.s.q[kY] - b.s.q[kY]));
-    dbeta = std::max(dbeta, std::fabs(a.s.q[kBeta] - b.s.q[kBeta]));
-    ddelta = std::max(ddelta, std::fabs(a.delta - b.delta));
+  // the same controller class drives both; same RK4 step, same control instants. Compared at every
+  // row of timeseries.csv (one per second, printed so that it reads back to the same double)
+  const std::vector<std::vector<double>> a = Rows(MujocoPaperRun().csv),
+                                         b = Rows(AnalyticPaperRun().csv);
+  ASSERT_EQ(a.size(), 10001u);
+  ASSERT_EQ(b.size(), a.size());
+  // columns of TimeseriesHeader(): 1 x, 2 y, 4 alpha, 5 beta, 6 psi, 13 delta
+  double dx = 0, dy = 0, dalpha = 0, dbeta = 0, dpsi = 0, ddelta = 0;
+  for (size_t r = 0; r < a.size(); ++r) {
+    ASSERT_EQ(a[r][0], b[r][0]) << "row " << r;  // the same sample times
+    dx = std::max(dx, std::fabs(a[r][1] - b[r][1]));
+    dy = std::max(dy, std::fabs(a[r][2] - b[r][2]));
+    dalpha = std::max(dalpha, std::fabs(a[r][4] - b[r][4]));
+    dbeta = std::max(dbeta, std::fabs(a[r][5] - b[r][5]));
+    dpsi = std::max(dpsi, std::fabs(a[r][6] - b[r][6]));
+    ddelta = std::max(ddelta, std::fabs(a[r][13] - b[r][13]));
   }
-  std::cout << "10000 s closed loop, engine - analytic: max |dy| = " << dy
-            << " m, max |dbeta| = " << dbeta << " rad, max |ddelta| = " << ddelta << " rad\n";
-  // bounds of the controller issue; the pointwise agreement is ~1e-13 relative, and these bounds
-  // leave room for its growth over 1e5 steps of a stable closed loop
-  EXPECT_LE(dy, 1e-4);
-  EXPECT_LE(dbeta, 1e-8);
-  EXPECT_LE(ddelta, 1e-6);
+  std::cout << "10000 s closed loop, engine - analytic, max over the rows: |dx| = " << dx
+            << " m, |dy| = " << dy << " m, |dalpha| = " << dalpha << " rad, |dbeta| = " << dbeta
+            << " rad, |dpsi| = " << dpsi << " rad, |ddelta| = " << ddelta << " rad\n";
+  // The two closed loops differ by rounding only (the pointwise agreement is ~1e-14 relative,
+  // engine_vs_analytic_test), carried through 1e5 steps of a stable closed loop. Bounds about 1000x
+  // the measured values (Release build, GCC 12), rounded: room for another compiler's or libm's
+  // rounding and for the sanitizer build, while a modelling or control difference fails (the
+  // controller issue's bounds were 1e-4 m, 1e-8 rad and 1e-6 rad)
+  EXPECT_LE(dx, 1e-7);       // measured 1.2e-10 m (x ~ 3e5 m: a few ulps)
+  EXPECT_LE(dy, 1e-9);       // measured 9.1e-13 m
+  EXPECT_LE(dalpha, 3e-13);  // measured 2.8e-16 rad
+  EXPECT_LE(dbeta, 3e-12);   // measured 3.0e-15 rad
+  EXPECT_LE(dpsi, 1e-8);     // measured 7.0e-12 rad
+  // measured 3.5e-10 rad: delta divides by the rudder's small b2 and takes psi_d'' from a central
+  // difference of step 0.01 s (rounding eps psi_d / h^2), so it carries more rounding than psi
+  EXPECT_LE(ddelta, 4e-7);
 }
 
 // Bands derived by hand from Table 1 (not from our output):
@@ -82,8 +130,8 @@ TEST(ScenarioRunTest, ClosedLoopEngineVersusAnalyticFullScenario) {
 //  * altitude: with the exact balance the centre of inertia keeps its height, so the balloon moves
 //    by the tether geometry only, (M_e l / M_T) (1 - cos beta) ~ 225 m * beta^2 / 2 < 1 cm.
 //  * alpha: driven only by the sail force's small x component: |alpha| << |beta|.
-TEST_F(PaperScenario, MetricsInDerivedBands) {
-  const nlohmann::json& s = *summary_;
+TEST(PaperScenario, MetricsInDerivedBands) {
+  const nlohmann::json& s = MujocoPaperRun().summary;
   std::cout << s.dump(2) << "\n";
   EXPECT_TRUE(s["completed"].get<bool>());
   const double e = s["max_abs_tracking_error_m"];
@@ -109,7 +157,7 @@ TEST_F(PaperScenario, MetricsInDerivedBands) {
   EXPECT_LT(psi, 10.0);
 }
 
-TEST_F(PaperScenario, GoldenSummary) {
+TEST(PaperScenario, GoldenSummary) {
   // guards against silent regressions: the run is deterministic, so the figures may change only by
   // what a different libm or compiler could do to them (1e-6 relative is far above that and far
   // below any physical or control change)
@@ -121,18 +169,18 @@ TEST_F(PaperScenario, GoldenSummary) {
        {"max_abs_tracking_error_m", "final_tracking_error_m", "rudder_peak_deg",
         "rudder_peak_after_1s_deg", "max_abs_betaS_plus_delta_deg", "beta_peak_rad", "psi_peak_deg",
         "alpha_peak_rad", "altitude_excursion_m"}) {
-    const double want = golden.at(key), got = summary_->at(key);
+    const double want = golden.at(key), got = MujocoPaperRun().summary.at(key);
     EXPECT_NEAR(got, want, 1e-6 * std::fabs(want) + 1e-15) << key;
   }
 }
 
-TEST_F(PaperScenario, OutputsAreComplete) {
-  const std::string csv = ReadText((*dir_ / "timeseries.csv").string());
+TEST(PaperScenario, OutputsAreComplete) {
+  const std::string& csv = MujocoPaperRun().csv;
   EXPECT_EQ(csv.substr(0, csv.find('\n')), TimeseriesHeader());
   // one row per second from 0 to 10000 s plus the header
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10002);
-  for (const auto& f : std::filesystem::directory_iterator(*dir_)) {
-    EXPECT_EQ(f.path().filename().string().find(".tmp"), std::string::npos) << f.path();
+  for (const std::string& name : MujocoPaperRun().file_names) {
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << name;
   }
 }
 
@@ -141,7 +189,11 @@ TEST(ScenarioRunTest, DefaultStepIsConverged) {
   // updates once per step, so this also shows the sampled controller has converged
   Scenario sc = LoadScenario(PaperScenarioPath());
   double err[3], rudder[3];
-  for (int i = 0; i < 3; ++i) {
+  err[0] = AnalyticPaperRun().summary["max_abs_tracking_error_m"];
+  rudder[0] = AnalyticPaperRun().summary["rudder_peak_after_1s_deg"];
+  std::cout << "dt = " << sc.dt << ": max |e| = " << err[0] << " m, rudder peak " << rudder[0]
+            << " deg\n";
+  for (int i = 1; i < 3; ++i) {
     Scenario s = sc;
     s.dt = sc.dt / (1 << i);
     const auto dir = TempDir("conv");
@@ -167,7 +219,7 @@ TEST(ScenarioRunTest, NoFeedforwardIsStable) {
   // within the band.
   Scenario sc = LoadScenario(PaperScenarioPath());
   const auto dir = TempDir("noff");
-  const double with_ff = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
+  const double with_ff = AnalyticPaperRun().summary["max_abs_tracking_error_m"];
   sc.controller.feedforward = ControllerConfig::Feedforward::kNone;
   const nlohmann::json j = RunTo(sc, "analytic", dir).summary;
   std::filesystem::remove_all(dir);
@@ -185,7 +237,7 @@ TEST(ScenarioRunTest, RodRelationRemovesMostOfThePaperTrackingError) {
   // relation removes that bias: expect at least a 5x smaller error; with it the feed-forward helps.
   Scenario sc = LoadScenario(PaperScenarioPath());
   const auto dir = TempDir("rod");
-  const double paper = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
+  const double paper = AnalyticPaperRun().summary["max_abs_tracking_error_m"];
   sc.controller.tether_relation = ControllerConfig::TetherRelation::kRod;
   const double rod = RunTo(sc, "analytic", dir).summary["max_abs_tracking_error_m"];
   sc.controller.feedforward = ControllerConfig::Feedforward::kNone;
