@@ -35,6 +35,7 @@ stratosat_test(control/balloon_tracking_test stratosat_control)
 stratosat_test(control/tether_control_test stratosat_control)
 stratosat_test(control/sail_yaw_reference_test stratosat_control)
 stratosat_test(control/yaw_control_test stratosat_control)
+stratosat_test(control/hierarchical_controller_test stratosat_control)
 
 stratosat_test(io/scenario_test stratosat_sim)
 # every input under fuzz/regressions/ and fuzz/corpus/ through the fuzzer's own function
