@@ -1,5 +1,4 @@
-// A MuJoCo simulation of the stratospheric satellite: owns mjModel, mjData and the callback
-// context.
+// A MuJoCo simulation of the stratospheric satellite: owns mjModel, mjData, the callback context.
 //
 // All inputs and outputs are in the paper's coordinates (state.h); the map to MuJoCo's 8
 // coordinates is engine_model.h's. Several EngineSim objects can live and step at once, in

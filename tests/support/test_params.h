@@ -12,8 +12,8 @@ namespace stratosat {
 // path of the committed parameter file
 inline std::string PaperParamsPath() { return std::string(STRATOSAT_MODELS_DIR) + "/params.toml"; }
 
-// its parameters, loaded on first use (a function-local static: thread-safe initialisation); copy
-// it to change a value
+// its parameters, loaded once on first use (a function-local static, thread-safe);
+// copy them to change a value
 inline const Params& PaperParams() {
   static const Params p = LoadParams(PaperParamsPath());
   return p;
