@@ -6,8 +6,8 @@
 //   Q  against the virtual work of the aerodynamic forces at their application points,
 // and the integrated motion against conservation laws, the pendulum's closed-form period and RK4's
 // convergence order. Errors are unit-free: matrix entries by sqrt(H_ii H_jj), vectors of
-// generalized forces in the D^(-1/2) norm, D = diag(H) (so N and N m components are compared on one
-// footing).
+// generalized forces in the D^(-1/2) norm, D = diag(H), so N and N m components are compared on
+// one footing.
 #include "analytic/lagrange_model.h"
 
 #include <gtest/gtest.h>
@@ -23,6 +23,7 @@
 
 #include "model/aero.h"
 #include "model/params.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -38,9 +39,6 @@ std::string Sci(double x) {
   s << std::scientific << x;
   return s.str();
 }
-
-// Table 1 parameters (models/params.toml, B = exact balance)
-Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
 
 // no aerodynamic forces at all (both densities zero)
 Params AeroOff(Params p) {
@@ -112,7 +110,7 @@ Vec6 GradientFd(const F& f, const Vec6& q) {
 // mass matrix
 
 TEST(LagrangeModelTest, MassMatrixIsHessianOfKineticEnergy) {
-  const LagrangeModel model(TableParams());
+  const LagrangeModel model(PaperParams());
   std::mt19937 rng(kSeed);
   double max_err = 0.0;
   for (int k = 0; k < kNumRandomStates; ++k) {
@@ -144,7 +142,7 @@ TEST(LagrangeModelTest, MassMatrixIsHessianOfKineticEnergy) {
 }
 
 TEST(LagrangeModelTest, MassMatrixSymmetricPositiveDefinite) {
-  const LagrangeModel model(TableParams());
+  const LagrangeModel model(PaperParams());
   std::mt19937 rng(kSeed + 1);
   double min_rel_eig = std::numeric_limits<double>::infinity();
   for (int k = 0; k < kNumRandomStates; ++k) {
@@ -166,8 +164,8 @@ TEST(LagrangeModelTest, MassMatrixSymmetricPositiveDefinite) {
   EXPECT_GT(min_rel_eig, 0.5);
 }
 
-// the errata's closed form, typed in again by hand (PAPER_ERRATA.md, "Corrected equations of
-// motion")
+// the errata's closed form, typed in again by hand
+// (PAPER_ERRATA.md, "Corrected equations of motion")
 Mat6 ErrataMassMatrix(const Params& p, const Vec6& q) {
   const double a = q[3], b = q[4];
   const double M_T = p.m_B + p.m_T + p.m_S + p.m_added;
@@ -211,7 +209,7 @@ Vec6 ErrataBias(const Params& p, const Vec6& q, const Vec6& qd) {
 }
 
 TEST(LagrangeModelTest, MatchesErrataClosedForm) {
-  Params p = TableParams();
+  Params p = PaperParams();
   p.B = p.Weight() + 500.0;  // B != W so that n3's constant term is exercised
   const LagrangeModel model(p);
   std::mt19937 rng(kSeed + 2);
@@ -244,7 +242,7 @@ TEST(LagrangeModelTest, MatchesErrataClosedForm) {
 // bias terms
 
 TEST(LagrangeModelTest, BiasMatchesLagrangianFiniteDifferences) {
-  Params p = TableParams();
+  Params p = PaperParams();
   p.B = p.Weight() + 500.0;  // B != W so that dV/dz = B - W is exercised
   const LagrangeModel model(p);
   std::mt19937 rng(kSeed + 3);
@@ -293,7 +291,7 @@ TEST(LagrangeModelTest, BiasMatchesLagrangianFiniteDifferences) {
 // generalized forces
 
 TEST(LagrangeModelTest, GeneralizedForceIsVirtualWork) {
-  Params p = TableParams();
+  Params p = PaperParams();
   // nonzero vertical offsets: they must drop out (forces are horizontal)
   p.z_OA = 0.3;
   p.z_OR = 0.5;
@@ -358,7 +356,7 @@ TEST(LagrangeModelTest, GeneralizedForceIsVirtualWork) {
 }
 
 TEST(LagrangeModelTest, SailPointVelocityIsDerivativeOfSailPoint) {
-  const LagrangeModel model(TableParams());
+  const LagrangeModel model(PaperParams());
   std::mt19937 rng(kSeed + 5);
   double max_err = 0.0;
   for (int k = 0; k < kNumRandomStates; ++k) {
@@ -391,7 +389,7 @@ double Energy(const LagrangeModel& m, const State& s) {
 }
 
 TEST(LagrangeModelTest, EnergyConservedWithAeroOff) {
-  const LagrangeModel model(AeroOff(TableParams()));
+  const LagrangeModel model(AeroOff(PaperParams()));
   State s;
   s.q << 0.0, 0.0, -35000.0, 0.01, 0.01, 0.0;
   s.qd << 0.0, 0.0, 0.0, 0.0, 0.0, 0.05;  // a yaw rate too: J_z's energy must stay constant as well
@@ -415,14 +413,14 @@ TEST(LagrangeModelTest, EnergyConservedWithAeroOff) {
   RecordProperty("energy_drift_rel_swing", Sci(rel_swing));
   // RK4's energy error per step for an oscillator is ~ (omega dt)^6 / 144 ~ 2e-18
   // (omega = 0.026 rad/s), ~ 5e-14 over 20000 steps, plus roundoff of |E0| ~ 1.5e7 J; 1e-9 is the
-  // required bound. It is checked against the swing energy, which is 1e4 times smaller (stricter)
-  // than |E0|.
+  // required bound. It is checked against the swing energy, which is 1e4 times smaller than |E0|
+  // (stricter).
   EXPECT_LT(rel_swing, 1e-9);
   EXPECT_LT(rel_total, 1e-9);
 }
 
 TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
-  const Params p = AeroOff(TableParams());
+  const Params p = AeroOff(PaperParams());
   const LagrangeModel model(p);
   State s;
   s.q << 0.0, 0.0, -35000.0, 0.0, 1e-4, 0.0;
@@ -452,8 +450,9 @@ TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
             << " s over " << (crossings.size() - 1) / 2.0 << " periods, relative error " << rel
             << "\n";
   RecordProperty("pendulum_period_rel_error", Sci(rel));
-  // sources: amplitude (nonlinear) correction beta0^2/16 ~ 6e-10, RK4 phase error (omega dt)^4/120
-  // ~ 4e-13, linear interpolation of a crossing ~ (omega dt)^2 dt/period ~ 3e-12; required 1e-6
+  // sources: amplitude (nonlinear) correction beta0^2/16 ~ 6e-10,
+  // RK4 phase error (omega dt)^4/120 ~ 4e-13,
+  // linear interpolation of a crossing ~ (omega dt)^2 dt/period ~ 3e-12; required 1e-6
   EXPECT_LT(rel, 1e-6);
   // the fixed-pivot period 2 pi sqrt(I_e / K) is 0.8% longer: the test tells the two apart
   const double pivot = 2.0 * M_PI * std::sqrt(p.PendulumInertia() / p.PendulumStiffness());
@@ -461,7 +460,7 @@ TEST(LagrangeModelTest, SmallBetaPendulumPeriod) {
 }
 
 TEST(LagrangeModelTest, AltitudeConstantAtExactBalance) {
-  const Params p = AeroOff(TableParams());  // B = "balance" in the file: B = Weight()
+  const Params p = AeroOff(PaperParams());  // B = "balance" in the file: B = Weight()
   ASSERT_EQ(p.B, p.Weight());
   const LagrangeModel model(p);
   const double dt = 0.1;
@@ -504,7 +503,7 @@ TEST(LagrangeModelTest, AltitudeConstantAtExactBalance) {
 // integrator
 
 TEST(LagrangeModelTest, Rk4IsFourthOrder) {
-  const LagrangeModel model(TableParams());  // aero on: a generic, dissipative, forced trajectory
+  const LagrangeModel model(PaperParams());  // aero on: a generic, dissipative, forced trajectory
   // a moderate start (sideslip beta_S = -0.2 rad); the sail's yaw oscillation, about 1.1 rad/s here
   // (no aerodynamic yaw damping), is the fastest motion
   State s0;
@@ -547,8 +546,8 @@ TEST(LagrangeModelTest, Rk4IsFourthOrder) {
   RecordProperty("rk4_ratio_q", Sci(e_q1 / e_q2));
   RecordProperty("rk4_ratio_qd", Sci(e_v1 / e_v2));
   // order 4: ratio 2^4 = 16. The band 14..18.5 allows the next-order term (a few % at
-  // omega dt ~ 0.1) and the reference's own error ((1/16)^4 of e(dt/2)); order 3 (8) or 5 (32)
-  // fails
+  // omega dt ~ 0.1) and the reference's own error ((1/16)^4 of e(dt/2)); order 3 (ratio 8) or
+  // order 5 (ratio 32) fails
   EXPECT_GT(e_q1 / e_q2, 14.0);
   EXPECT_LT(e_q1 / e_q2, 18.5);
   EXPECT_GT(e_v1 / e_v2, 14.0);

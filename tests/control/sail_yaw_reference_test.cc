@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "support/controller_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -39,15 +40,15 @@ State Flow(const LagrangeModel& model, const ControllerConfig& c, const Trajecto
 }
 
 TEST(SailYawReferenceTest, DerivativesMatchIntegratedDesignFlow) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   const Trajectory traj;
   const State s = MidManeuverState();
   const double t = 4800.0;
   const YawReference r = SailYawReference(model, c, traj, t, s.q, s.qd);
-  // independent check: integrate the flow +-H with fine RK4 and difference psi_d along it; H = 0.2
-  // s against the flow's 5 s time constant gives O((H / 5 s)^2) ~ 2e-3 truncation
+  // independent check: integrate the flow +-H with fine RK4 and difference psi_d along it;
+  // H = 0.2 s against the flow's 5 s time constant gives O((H / 5 s)^2) ~ 2e-3 truncation
   const double H = 0.2;
   const State sp = Flow(model, c, traj, t, s, H, 40), sm = Flow(model, c, traj, t, s, -H, 40);
   const double pp = EvaluateDesignPoint(model, c, traj, t + H, sp.q, sp.qd).psi_d;
@@ -60,20 +61,33 @@ TEST(SailYawReferenceTest, DerivativesMatchIntegratedDesignFlow) {
 }
 
 TEST(SailYawReferenceTest, Equation15) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   const State s = MidManeuverState();
   const DesignPoint d = EvaluateDesignPoint(model, c, Trajectory(), 4800, s.q, s.qd);
-  const AeroLoads a = model.Aero(s.q, s.qd, 0);
-  // eq. (15) and, equivalently, the sail force law at psi = psi_d: A_S_bar = -Q_S S_S C_SC beta_S
-  // with beta_S = atan2(b, a) - psi_d reproduces A_S^d (same arithmetic: 1e-12 relative)
-  const double beta_S = std::atan2(a.b, a.a) - d.psi_d;
-  EXPECT_NEAR(-a.Q_S * p.S_S * p.C_SC * beta_S, d.demand.A_S_d, 1e-12 * std::fabs(d.demand.A_S_d));
+  // eq. (15) inverts the sail's force law: turned to psi_d, the sail gets the demanded side force.
+  // The oracle is the aerodynamic law itself (model/aero.h, what the engines apply) at the state
+  // with psi = psi_d: its force A_S is perpendicular to the airflow, and its signed size along the
+  // design model's direction, the airflow's left normal -(sin, -cos)(airflow angle) (= +y for an
+  // airflow along +x), is A_S_bar = A_S^d
+  State turned = s;
+  turned.q[kPsi] = d.psi_d;
+  const AeroLoads a = model.Aero(turned.q, turned.qd, 0);
+  const double flow = std::atan2(a.b, a.a);
+  const double side = -(a.A_S[0] * std::sin(flow) - a.A_S[1] * std::cos(flow));
+  std::cout << "A_S^d = " << d.demand.A_S_d << " N; the sail at psi_d = " << d.psi_d << " rad gets "
+            << side << " N\n";
+  // a few operations on both sides (psi_d = flow + A_S^d / (C_SC Q_S S_S), then beta_S = psi_d's
+  // offset from the flow again): rounding of the angles ~1e-16 rad against
+  // beta_S = A_S^d / (C_SC Q_S S_S) ~ 0.4 rad here, so ~1e-15 relative; 1e-12 leaves a margin
+  EXPECT_NEAR(side, d.demand.A_S_d, 1e-12 * std::fabs(d.demand.A_S_d));
+  EXPECT_NEAR(a.A_S[0] * std::cos(flow) + a.A_S[1] * std::sin(flow), 0.0,
+              1e-12 * std::fabs(d.demand.A_S_d));  // no component along the airflow
 }
 
 TEST(SailYawReferenceTest, NoFeedforwardGivesZeroDerivatives) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   ControllerConfig c;
   c.feedforward = ControllerConfig::Feedforward::kNone;
   const State s = MidManeuverState();

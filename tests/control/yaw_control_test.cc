@@ -1,5 +1,5 @@
-// Level 4, eq. (17): on the design model the yaw error obeys psi_e'' + k_d3 psi_e' + k_p3 psi_e =
-// 0.
+// Level 4, eq. (17): on the design model the yaw error obeys
+//   psi_e'' + k_d3 psi_e' + k_p3 psi_e = 0.
 #include "control/yaw_control.h"
 
 #include <gtest/gtest.h>
@@ -9,12 +9,13 @@
 
 #include "analytic/lagrange_model.h"
 #include "support/controller_test_support.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
 
 TEST(YawControlTest, ClosedYawLoopOnTheModel) {
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   const ControllerConfig c;
   std::mt19937 rng(7);
@@ -41,7 +42,7 @@ TEST(YawControlTest, ClosedYawLoopOnTheModel) {
 
 TEST(YawControlTest, PositiveDeflectionTurnsTheSailPositive) {
   // x_OR < 0: delta > 0 gives a positive yaw moment (PAPER_ERRATA.md, "Conventions")
-  const Params p = TestParams();
+  const Params p = PaperParams();
   const LagrangeModel model(p);
   State s = MidManeuverState();
   s.q[kPsi] = std::atan2(model.Aero(s.q, s.qd, 0).b, model.Aero(s.q, s.qd, 0).a);  // beta_S = 0

@@ -1,5 +1,5 @@
-// Tests of the MuJoCo callbacks and their per-simulation context (src/force_callbacks.cc), through
-// EngineSim.
+// Tests of the MuJoCo callbacks and their per-simulation context (src/mujoco/force_callbacks.cc),
+// through EngineSim.
 //
 // mjcb_passive and mjcb_control are process-wide globals; each mjData finds its own EngineContext
 // in userdata[0]. So: simulations with different parameters must not see each other's (interleaved
@@ -22,10 +22,12 @@
 #include <thread>
 #include <vector>
 
+#include "analytic/lagrange_model.h"
 #include "control/rudder_policy.h"
 #include "model/params.h"
 #include "model/state.h"
 #include "mujoco/engine_sim.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -33,11 +35,9 @@ namespace {
 constexpr double kDt = 0.1;   // the scenario's RK4 step [s]
 constexpr int kSteps = 2000;  // 200 s: long enough for the sail's yaw oscillation (period ~6 s)
 
-Params TableParams() { return LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"); }
-
 // the paper's initial state tilted by 0.01 rad (as validation.h's TiltedStart; that library is not
-// linked here), with a sail yaw of 0.1 rad so the sail and rudder forces are non-zero from the
-// start
+// linked here), with a sail yaw of 0.1 rad so that the sail and rudder forces are non-zero from
+// the start
 State Start() {
   State s;
   s.q << 0, 1000, -35000, 0.01, 0.01, 0.1;
@@ -50,9 +50,9 @@ struct SimSetup {
   Params p;
   double delta;
 };
-SimSetup SetupA() { return {TableParams(), 0.01}; }
+SimSetup SetupA() { return {PaperParams(), 0.01}; }
 SimSetup SetupB() {
-  Params p = TableParams();
+  Params p = PaperParams();
   p.V20 = 8.0;
   return {p, -0.02};
 }
@@ -98,10 +98,10 @@ TEST(ForceCallbacksTest, CallbacksNullWithoutSimulations) {
   EXPECT_EQ(mjcb_passive, nullptr);
   EXPECT_EQ(mjcb_control, nullptr);
   {
-    EngineSim a(TableParams(), kDt);
+    EngineSim a(PaperParams(), kDt);
     EXPECT_NE(mjcb_passive, nullptr);
     EXPECT_NE(mjcb_control, nullptr);
-    { EngineSim b(TableParams(), kDt); }
+    { EngineSim b(PaperParams(), kDt); }
     // b's destruction must not uninstall a's callbacks (reference counted)
     EXPECT_NE(mjcb_passive, nullptr);
     EXPECT_NE(mjcb_control, nullptr);
@@ -169,7 +169,7 @@ TEST(ForceCallbacksTest, ConcurrentSimulationsAreBitIdenticalToRunsAlone) {
 }
 
 TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
-  EngineSim sim(TableParams(), kDt);
+  EngineSim sim(PaperParams(), kDt);
   sim.SetState(Start());
   sim.SetDelta(0.05);
   ASSERT_NE(mjcb_passive, nullptr);  // the callbacks are installed while sim lives
@@ -188,7 +188,7 @@ TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
   double stray = 0.0;
   for (int i = 0; i < m->nv; ++i) stray = std::max(stray, std::fabs(plain->qfrc_passive[i]));
   // a data of this model carrying another simulation's context: the context's model check refuses
-  EngineSim other(TableParams(), kDt);
+  EngineSim other(PaperParams(), kDt);
   mjData* foreign = mj_makeData(m);
   std::memcpy(foreign->qpos, sim.data()->qpos, m->nq * sizeof(mjtNum));
   std::memcpy(foreign->qvel, sim.data()->qvel, m->nv * sizeof(mjtNum));
@@ -210,7 +210,7 @@ TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
 }
 
 TEST(ForceCallbacksTest, RudderForceVanishesAtZeroIncidence) {
-  EngineSim sim(TableParams(), kDt);
+  EngineSim sim(PaperParams(), kDt);
   sim.SetState(Start());
   sim.SetDelta(0.0);
   // sail point moving east at 30 m/s in a 5 m/s wind, psi = 0.1: beta_S = -0.1 rad
@@ -229,15 +229,15 @@ TEST(ForceCallbacksTest, RudderForceVanishesAtZeroIncidence) {
     return mx;
   };
   const double at_zero = rudder_qfrc(-beta_S), off = rudder_qfrc(-beta_S + 0.05);
-  // through EngineSim: delta = -beta_S gives A_R = 0 and Q = Q(balloon + sail) alone
+  // through EngineSim: delta = -beta_S gives A_R = 0 and Q = Q(balloon + sail) alone; the oracle
+  // is the analytic model's generalized force (virtual work written out, lagrange_model.cc), at
+  // the same state and deflection
   sim.SetDelta(-beta_S);
   const AeroLoads a = sim.Aero();
-  std::vector<mjtNum> body(sim.model()->nv, 0.0);
-  mj_forward(sim.model(), d);
-  ApplyBodyAero(sim.model(), d, *ctx, body.data());
   const Vec6 Q = sim.GeneralizedForce();
-  const Mat86 G = PaperToEngineMap(sim.index());
-  const Vec6 Q_body = G.transpose() * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(body.data());
+  const LagrangeModel model(sim.params());
+  const State st = sim.GetState();
+  const Vec6 Q_analytic = model.GeneralizedForce(st.q, st.qd, -beta_S);
   std::cout << "beta_S = " << beta_S << " rad; rudder max |qfrc| at delta = -beta_S: " << at_zero
             << ", at delta = -beta_S + 0.05: " << off << "; A_R = (" << a.A_R[0] << ", " << a.A_R[1]
             << ")\n";
@@ -249,7 +249,15 @@ TEST(ForceCallbacksTest, RudderForceVanishesAtZeroIncidence) {
   // and non-zero off zero incidence: Q_S S_R C_RC 0.05 = 1.7 N, times the 15 km lever arm in the
   // tether angles' components (2.5e4 N m)
   EXPECT_GT(off, 1.0);
-  for (int i = 0; i < 6; ++i) EXPECT_EQ(Q[i], Q_body[i]) << i;  // adding an exact 0 changes nothing
+  // engine and analytic model agree to rounding: measured |dQ_i| <= 2.6e-16 |Q_i|; 2e-13 |Q_i|
+  // (1000x) allows another compiler's or libm's rounding, 1e-12 (N or N m) is the floor for the
+  // components that are exactly zero at this state (no airflow across x); a wrong lever arm, sign
+  // or a rudder force left at zero incidence would be O(1) relative
+  for (int i = 0; i < 6; ++i) {
+    std::cout << "Q[" << i << "] engine " << Q[i] << ", analytic " << Q_analytic[i] << "\n";
+    EXPECT_NEAR(Q[i], Q_analytic[i], 2e-13 * std::fabs(Q_analytic[i]) + 1e-12) << i;
+  }
+  EXPECT_GT(std::fabs(Q_analytic[kBeta]), 1e4);  // the sail's force acts: not a vacuous comparison
 }
 
 // a rudder policy that records its calls and returns a different delta each time
@@ -273,7 +281,7 @@ bool SameBits(const State& a, const State& b) {
 
 void CheckPolicyCalls(int control_every, int steps) {
   SCOPED_TRACE("control_every = " + std::to_string(control_every));
-  EngineSim sim(TableParams(), kDt);
+  EngineSim sim(PaperParams(), kDt);
   sim.SetState(Start());
   CountingPolicy policy;
   sim.SetPolicy(&policy, control_every);
