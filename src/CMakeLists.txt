@@ -21,18 +21,20 @@ add_library(stratosat_analytic analytic/lagrange_model.cc)
 target_link_libraries(stratosat_analytic PUBLIC stratosat_model Eigen3::Eigen)
 
 add_library(stratosat_control control/trajectory.cc control/balloon_tracking.cc
+                              control/controller_error.cc control/controller_preconditions.cc
                               control/tether_control.cc control/sail_yaw_reference.cc
                               control/yaw_control.cc control/hierarchical_controller.cc)
 target_link_libraries(stratosat_control PUBLIC stratosat_analytic)
 
-add_library(stratosat_mujoco mujoco/mjcf_builder.cc mujoco/engine_model.cc
+add_library(stratosat_mujoco mujoco/mjcf_builder.cc mujoco/engine_model.cc mujoco/warning_text.cc
                              mujoco/force_callbacks.cc mujoco/engine_sim.cc)
 target_link_libraries(stratosat_mujoco PUBLIC stratosat_model Eigen3::Eigen mujoco::mujoco)
 
 add_library(stratosat_validation validation/validation.cc)
 target_link_libraries(stratosat_validation PUBLIC stratosat_mujoco stratosat_analytic)
 
-add_library(stratosat_sim io/scenario.cc sim/sample.cc sim/interrupt.cc sim/scenario_run.cc
+add_library(stratosat_sim io/scenario.cc sim/sample.cc sim/interrupt.cc sim/run_failure.cc
+                          sim/scenario_run.cc
                           sim/run_scenario.cc sim/run_metrics.cc)
 target_link_libraries(stratosat_sim PUBLIC stratosat_control stratosat_mujoco
                                            nlohmann_json::nlohmann_json)

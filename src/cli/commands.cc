@@ -113,7 +113,7 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     std::cerr << "wrote " << ro.out << " (" << st.frames << " frames at " << ro.width << "x"
               << ro.height << ", " << st.wall_s << " s: simulate " << st.simulate_s << " s, render "
               << st.render_s << " s, encode " << st.encode_s << " s)\n";
-  } catch (const DivergenceError& e) {
+  } catch (const SimulationFailure& e) {  // diverged, controller failed, or interrupted
     std::cerr << "error: " << e.what() << " (no video written)\n";
     return InterruptRequested() ? 4 : 3;
   }

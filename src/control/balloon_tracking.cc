@@ -7,7 +7,8 @@ namespace stratosat {
 TetherReference BalloonTracking(const Params& p, const ControllerConfig& c, const Trajectory& traj,
                                 double t, const Vec6& q, const Vec6& qd) {
   TetherReference r;
-  const std::array<double, 5> yd = traj.Eval(t);
+  r.yd = traj.Eval(t);
+  const std::array<double, 5>& yd = r.yd;
   const double M = p.m_B + p.m_added;
   const double W = c.tether_relation == ControllerConfig::TetherRelation::kPaper
                        ? p.m_T * p.g_T + p.m_S * p.g_S

@@ -19,6 +19,8 @@
 #ifndef STRATOSAT_CONTROL_BALLOON_TRACKING_H_
 #define STRATOSAT_CONTROL_BALLOON_TRACKING_H_
 
+#include <array>
+
 #include "control/controller_config.h"
 #include "control/trajectory.h"
 #include "model/params.h"
@@ -27,6 +29,7 @@
 namespace stratosat {
 
 struct TetherReference {
+  std::array<double, 5> yd{};        // y_d and its first four time derivatives (trajectory.h)
   double y_d = 0, e = 0, e_dot = 0;  // desired y, tracking error y_d - y and its rate [m, m/s]
   double A_B2 = 0;                   // balloon drag, y [N]
   double delta1 = 0, delta3 = 0, delta4 = 0;  // Delta_1 [m/s^2], Delta_3 [m/s^3], Delta_4 [m/s^4]

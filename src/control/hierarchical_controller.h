@@ -30,6 +30,9 @@ struct ControllerOutput {
 class HierarchicalController : public RudderPolicy {
  public:
   HierarchicalController(const Params& p, const ControllerConfig& c, const Trajectory& traj);
+  // the clamped rudder command at (t, s). Throws ControllerError (controller_error.h) when any
+  // quantity of the four levels is NaN or infinite (then last() holds this update's values so far
+  // and NaN for the rest); never turns it into a command
   double Update(double t, const State& s) override;
   const ControllerOutput& last() const { return last_; }
   const Trajectory& trajectory() const { return traj_; }

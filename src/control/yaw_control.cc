@@ -16,4 +16,10 @@ double YawControl(const Params& p, const ControllerConfig& c, const Vec6& q, con
   return (N2 + p.J_z * v) / b2;
 }
 
+double YawAuthority(const Params& p, const Vec6& q, const AeroLoads& aero) {
+  // b2 of YawControl, the same expression
+  const double rudder_arm = -aero.A_R1 * std::sin(q[kPsi]) + aero.A_R2 * std::cos(q[kPsi]);
+  return p.x_OR * rudder_arm;
+}
+
 }  // namespace stratosat

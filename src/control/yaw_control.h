@@ -23,6 +23,11 @@ namespace stratosat {
 double YawControl(const Params& p, const ControllerConfig& c, const Vec6& q, const Vec6& qd,
                   const AeroLoads& aero, const YawReference& ref);
 
+// the rudder's authority b2 of eq. (17) [N m/rad], the divisor of the command: zero when the sail
+// has no dynamic pressure (Q_S = 0), no rudder (S_R C_RC = 0), no arm (x_OR = 0) or the airflow is
+// across the sail (cos(beta_S) = 0)
+double YawAuthority(const Params& p, const Vec6& q, const AeroLoads& aero);
+
 }  // namespace stratosat
 
 #endif  // STRATOSAT_CONTROL_YAW_CONTROL_H_

@@ -1,14 +1,42 @@
 #include "io/scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
+#include "control/controller_preconditions.h"
 #include "io/input_error.h"
 #include "io/toml_input.h"
 
 namespace stratosat {
 
 namespace {
+
+// 15 significant digits: a suggested value reads back within kWholeStepTolerance of its grid point
+std::string GridNum(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", x);
+  return buf;
+}
+
+// section.key holds `value` seconds, which must be a whole number of steps dt (at least min_steps)
+void RequireWholeSteps(const TomlInput& in, const char* section, const char* key, double value,
+                       double dt, double min_steps) {
+  const double n = value / dt;  // finite: both are checked finite, dt >= kMinTimeStep
+  if (WholeStepCount(value, dt) >= 0 && std::round(n) >= min_steps) return;
+  const double below = std::max(std::floor(n), min_steps),
+               above = std::max(std::ceil(n), min_steps);
+  std::string nearest = GridNum(below * dt) + " s";
+  if (above != below) nearest = GridNum(below * dt) + " or " + GridNum(above * dt) + " s";
+  const std::string full = std::string(section) + "." + key;
+  throw InputError(in.name(), full + TomlInput::Line(*in.Node(section, key)),
+                   GridNum(value) + " s is not a whole number of time steps (" + GridNum(n) +
+                       " steps of simulation.dt = " + GridNum(dt) + " s)",
+                   "a whole multiple of simulation.dt" +
+                       std::string(min_steps > 0 ? " of at least one step" : "") +
+                       "; nearest: " + nearest);
+}
 
 std::string Resolve(const std::string& base_dir, const std::string& rel) {
   const std::filesystem::path p(rel);
@@ -75,10 +103,12 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
   }
 
   s.duration = in.Number("simulation", "duration", 0, false, 1e7, "s");
-  s.dt = in.Number("simulation", "dt", 0, true, kMaxTimeStep, "s");
-  if (s.duration / s.dt > 1e9) {
+  s.dt = in.Number("simulation", "dt", kMinTimeStep, false, kMaxTimeStep, "s");
+  // the step count is checked in double before it becomes an integer
+  if (s.duration / s.dt > kMaxSteps) {
     throw InputError(path, "simulation.duration", "more than 1e9 steps", "duration / dt <= 1e9");
   }
+  RequireWholeSteps(in, "simulation", "duration", s.duration, s.dt, 0);
   s.integrator = in.Choice("simulation", "integrator", {"RK4", "Euler"});
   s.engine = in.Choice("simulation", "engine", {"mujoco", "analytic"});
   if (s.engine == "analytic" && s.integrator != "RK4") {
@@ -115,10 +145,35 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
     c.k_p3 = in.Number("controller", "k_p3", 0, true, 100, "1/s^2");
   }
   s.sample_interval = in.Number("output", "sample_interval", 0, true, 1e6, "s");
+  RequireWholeSteps(in, "output", "sample_interval", s.sample_interval, s.dt, 1);
+
+  // closed loop: parameter values that leave one of the controller's laws undefined
+  if (!s.open_loop) {
+    const std::vector<ControllerProblem> problems =
+        ControllerProblems(s.params, s.controller, s.trajectory, s.dt, s.initial);
+    if (!problems.empty()) {
+      const ControllerProblem& pr = problems.front();
+      if (pr.source == ControllerProblem::Source::kParams) {
+        throw InputError(s.params_path, pr.key, pr.problem + " (the scenario " + path + " runs it)",
+                         pr.accepted);
+      }
+      const size_t dot = pr.key.find('.');
+      const toml::node* n = in.Node(pr.key.substr(0, dot), pr.key.substr(dot + 1));
+      throw InputError(path, pr.key + (n ? TomlInput::Line(*n) : ""), pr.problem, pr.accepted);
+    }
+  }
   return s;
 }
 
 }  // namespace
+
+long WholeStepCount(double span, double dt) {
+  const double n = span / dt;
+  if (!(n >= 0.0 && n <= 1e15)) return -1;  // checked in double before the conversion
+  const double whole = std::round(n);
+  if (!(std::fabs(n - whole) <= kWholeStepTolerance * n)) return -1;
+  return static_cast<long>(whole);
+}
 
 Scenario ParseScenario(const std::string& toml_text, const std::string& name,
                        const std::string& base_dir) {

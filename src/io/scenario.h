@@ -45,6 +45,25 @@ Scenario ParseScenario(const std::string& toml_text, const std::string& name,
 // loop's time constant of 0.5 s.
 inline constexpr double kMaxTimeStep = 0.5;
 
+// Smallest accepted time step [s]: nothing in the model needs a step below 1 us (its fastest mode,
+// the yaw loop, is ~2 1/s), and the bound keeps the maneuver's k = 10 / t_s (t_s >= 100 dt,
+// controller_preconditions.h) far from overflowing y_d'''' = A k^4.
+inline constexpr double kMinTimeStep = 1e-6;
+
+// Most steps of a run: the step counts are compared in double before they become integers.
+inline constexpr double kMaxSteps = 1e9;
+
+// Tolerance of "a whole number of steps": span / dt = n is accepted as the integer N = round(n) when
+// |n - N| <= kWholeStepTolerance * n. Decimal inputs such as duration = 0.3, dt = 0.1 give n a
+// rounding error of a few ulps (~1e-15 relative); the bound must also stay far below half a step at
+// the largest count, kMaxSteps (1e-12 * 1e9 = 1e-3 step). A span below one step (0 < n < 1) is
+// never whole.
+inline constexpr double kWholeStepTolerance = 1e-12;
+
+// N when span / dt is a whole number N >= 0 of steps (within kWholeStepTolerance), else -1 (also
+// for NaN and for counts beyond 1e15, where a double no longer resolves a step)
+long WholeStepCount(double span, double dt);
+
 }  // namespace stratosat
 
 #endif  // STRATOSAT_IO_SCENARIO_H_

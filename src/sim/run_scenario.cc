@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "io/atomic_file.h"
 #include "sim/interrupt.h"
@@ -27,7 +28,7 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   const long every = std::max(1L, std::lround(sc.sample_interval / sc.dt));
   std::string status = "completed";
   std::string error;
-  double fail_time = NAN;
+  std::optional<RunFailure> failure;
   const auto t0 = std::chrono::steady_clock::now();
   int last_pct = -1;
   try {
@@ -52,13 +53,15 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
     }
     if (status == "completed") {
       const Sample s = run.FinalSample();
-      metrics.Add(s);
+      metrics.AddFinal(s);
       WriteRow(csv.stream(), s);
     }
-  } catch (const DivergenceError& e) {
-    status = "diverged";
+  } catch (const SimulationFailure& e) {
+    status = e.failure.status;  // "diverged" or "controller_failed"
     error = e.what();
-    fail_time = e.time;
+    failure = e.failure;
+    // the last finite state's row ends the CSV (a failure at the first step: the initial state)
+    if (e.failure.has_last_sample) WriteRow(csv.stream(), e.failure.last_sample);
   }
   if (bar) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -71,15 +74,11 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   r.summary["dt_s"] = sc.dt;
   r.summary["duration_s"] = sc.duration;
   r.summary["steps"] = run.steps_taken();
+  r.summary["simulated_time_s"] = run.time();
   r.summary["status"] = status;
   r.summary["completed"] = r.completed;
   if (!error.empty()) r.summary["error"] = error;
-  if (!std::isnan(fail_time)) {
-    r.summary["failure_time_s"] = fail_time;
-    const State s = run.state();
-    r.summary["failure_state"] = {{"q", {s.q[0], s.q[1], s.q[2], s.q[3], s.q[4], s.q[5]}},
-                                  {"qd", {s.qd[0], s.qd[1], s.qd[2], s.qd[3], s.qd[4], s.qd[5]}}};
-  }
+  if (failure) failure->AddTo(r.summary);
   r.summary["wall_time_s"] = wall;
   r.summary["real_time_factor"] = wall > 0 ? run.time() / wall : 0.0;
   // the rows so far stay in the CSV whatever the outcome; summary.json says how the run ended

@@ -1,8 +1,10 @@
 #include "sim/scenario_run.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "io/input_error.h"
+#include "mujoco/warning_text.h"
 
 namespace stratosat {
 
@@ -13,6 +15,12 @@ namespace {
 constexpr double kMaxTetherAngle = 1.2;   // [rad] |alpha|, |beta|
 constexpr double kMaxAltitude = 60000.0;  // [m] balloon
 constexpr double kMaxYawRate = 50.0;      // [rad/s] sail spinning
+
+std::string Num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
 
 }  // namespace
 
@@ -27,6 +35,14 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
                      "the analytic model integrates with RK4 only",
                      "RK4 with engine = \"analytic\"");
   }
+  // the scenario loader checks this too; a Scenario built in code is held to the same grid
+  n_steps_ = WholeStepCount(sc_.duration, sc_.dt);
+  if (n_steps_ < 0 || static_cast<double>(n_steps_) > kMaxSteps) {
+    throw InputError(sc_.path, "simulation.duration",
+                     Num(sc_.duration) + " s is not a whole number of at most 1e9 steps of dt = " +
+                         Num(sc_.dt) + " s",
+                     "a whole multiple of simulation.dt");
+  }
   if (sc_.open_loop) {
     policy_ = std::make_unique<ConstantRudder>(sc_.open_loop_delta);
   } else {
@@ -34,13 +50,13 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
     ctrl_ = c.get();
     policy_ = std::move(c);
   }
-  n_steps_ = std::lround(sc_.duration / sc_.dt);
+  recorder_.inner = policy_.get();
   if (engine_ == "mujoco") {
     sim_ = std::make_unique<EngineSim>(sc_.params, sc_.dt, sc_.mjcf_path);
     mjModel* m = const_cast<mjModel*>(sim_->model());
     m->opt.integrator = sc_.integrator == "RK4" ? mjINT_RK4 : mjINT_EULER;
     sim_->SetState(sc_.initial);
-    sim_->SetPolicy(policy_.get(), 1);
+    sim_->SetPolicy(&recorder_, 1);
   } else {
     analytic_state_ = sc_.initial;
   }
@@ -66,60 +82,111 @@ Sample ScenarioRun::Fill(double t, const State& s, double delta) const {
   return out;
 }
 
+double ScenarioRun::AppliedDelta() const {
+  if (!sim_) return recorder_.last;
+  // the engine's clamp of ctrl to the actuator's range (RudderDeflection), of the command itself:
+  // after a bad number MuJoCo's reset has zeroed ctrl
+  const mjModel* m = sim_->model();
+  const int a = sim_->index().actuator_rudder;
+  return mju_clip(recorder_.last, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1]);
+}
+
 Sample ScenarioRun::Step() {
   const double t = time();
-  const State s = state();
+  const State s = state();  // finite: the initial state is checked, and so is every step's result
   double delta;
-  if (sim_) {
-    sim_->Step();  // the policy runs inside mjcb_control at the step's first stage
-    delta = sim_->Delta();
-  } else {
-    delta = policy_->Update(t, s);
-    analytic_state_ = Rk4Step(model_, s, delta, sc_.dt);
+  try {
+    if (sim_) {
+      sim_->Step();  // the policy runs inside mjcb_control at the step's first stage
+      delta = sim_->Delta();
+    } else {
+      delta = recorder_.Update(t, s);
+      analytic_state_ = Rk4Step(model_, s, delta, sc_.dt);
+    }
+  } catch (const ControllerError& e) {
+    ControllerFailed(e, t, s);
   }
+  Sample sample = Fill(t, s, delta);
+  CheckHealth(t, s, sample);
   ++step_;
-  const Sample sample = Fill(t, s, delta);
-  CheckHealth();
   return sample;
 }
 
 Sample ScenarioRun::FinalSample() {
   const State s = state();
-  const double delta = policy_->Update(time(), s);
+  double delta = NAN;
+  try {
+    delta = recorder_.Update(time(), s);
+  } catch (const ControllerError& e) {
+    ControllerFailed(e, time(), s);
+  }
   return Fill(time(), s, delta);
 }
 
-void ScenarioRun::CheckHealth() const {
-  const double t = time();
+void ScenarioRun::ControllerFailed(const ControllerError& e, double t, const State& s) const {
+  RunFailure f;
+  f.status = "controller_failed";
+  f.cause = e.what();
+  f.time = e.t;
+  f.last_finite_time = t;
+  f.last_finite_state = s;
+  f.has_last_sample = true;
+  f.last_sample = Fill(t, s, NAN);  // no command: the controller's references so far, NaN after
+  f.controller_level = e.level;
+  f.controller_quantity = e.quantity;
+  throw SimulationFailure(f);
+}
+
+void ScenarioRun::CheckHealth(double t0, const State& s0, const Sample& row) const {
+  RunFailure f;
+  f.status = "diverged";
+  f.time = static_cast<double>(step_ + 1) * sc_.dt;  // the end of the failing step
+  f.last_finite_time = t0;
+  f.last_finite_state = s0;
+  f.has_last_sample = true;
+  f.last_sample = row;
   const State s = state();
   const char* names[6] = {"x", "y", "z", "alpha", "beta", "psi"};
-  for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(s.q[i])) throw DivergenceError(t, std::string(names[i]) + " is not finite");
-    if (!std::isfinite(s.qd[i])) {
-      throw DivergenceError(t, std::string(names[i]) + "' is not finite");
-    }
-  }
+
+  // MuJoCo's warnings first: after a bad number MuJoCo has reset mjData, so its (finite) state is
+  // not the simulation's and the warning is the only record of what happened
   if (sim_) {
-    const mjData* d = const_cast<EngineSim*>(sim_.get())->data();
-    for (int w = 0; w < mjNWARNING; ++w) {
-      if (d->warning[w].number > 0) {
-        throw DivergenceError(t, "MuJoCo warning " + std::to_string(w) + " (mjtWarning), info " +
-                                     std::to_string(d->warning[w].lastinfo));
+    f.mujoco_warnings = RaisedWarnings(sim_->model(), const_cast<EngineSim*>(sim_.get())->data());
+    if (!f.mujoco_warnings.empty()) {
+      f.last_sample.delta = AppliedDelta();
+      f.last_sample.aero = model_.Aero(s0.q, s0.qd, f.last_sample.delta);
+      f.cause = "MuJoCo warning " + f.mujoco_warnings.front().Text();
+      for (size_t i = 1; i < f.mujoco_warnings.size(); ++i) {
+        f.cause += "; and " + f.mujoco_warnings[i].Text();
       }
+      throw DivergenceError(f);
     }
   }
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(s.q[i])) f.cause = std::string(names[i]) + " is not finite";
+    if (f.cause.empty() && !std::isfinite(s.qd[i])) {
+      f.cause = std::string(names[i]) + "' is not finite";
+    }
+    if (!f.cause.empty()) throw DivergenceError(f);
+  }
+  // a finite state out of the model's range: the integrator's own result, reported as well
+  f.rejected_state = s;
+  f.has_rejected_state = true;
   for (int i : {kAlpha, kBeta}) {
     if (std::fabs(s.q[i]) > kMaxTetherAngle) {
-      throw DivergenceError(t, std::string(names[i]) + " = " + std::to_string(s.q[i]) +
-                                   " rad left the model's range |angle| <= 1.2 rad");
+      f.cause = std::string(names[i]) + " = " + Num(s.q[i]) +
+                " rad left the model's range |angle| <= 1.2 rad";
+      throw DivergenceError(f);
     }
   }
   const double h = -s.q[kZ];
   if (h < 0 || h > kMaxAltitude) {
-    throw DivergenceError(t, "altitude " + std::to_string(h) + " m left 0..60000 m");
+    f.cause = "altitude " + Num(h) + " m left 0..60000 m";
+    throw DivergenceError(f);
   }
   if (std::fabs(s.qd[kPsi]) > kMaxYawRate) {
-    throw DivergenceError(t, "psi' = " + std::to_string(s.qd[kPsi]) + " rad/s: the sail spins");
+    f.cause = "psi' = " + Num(s.qd[kPsi]) + " rad/s: the sail spins";
+    throw DivergenceError(f);
   }
 }
 

@@ -1,43 +1,46 @@
 // Stepping a scenario: the engine (MuJoCo or the analytic model) with its rudder policy, one step
-// at a time, each step's sample, and divergence detection.
+// at a time, each step's sample, and the health checks that stop a failing run with what happened
+// and the last state that can be trusted (run_failure.h).
 #ifndef STRATOSAT_SIM_SCENARIO_RUN_H_
 #define STRATOSAT_SIM_SCENARIO_RUN_H_
 
+#include <cmath>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "analytic/lagrange_model.h"
+#include "control/controller_error.h"
 #include "control/hierarchical_controller.h"
 #include "io/scenario.h"
 #include "model/aero.h"
 #include "mujoco/engine_sim.h"
+#include "sim/run_failure.h"
 #include "sim/sample.h"
 
 namespace stratosat {
 
-// a diverging simulation: the simulated time and the offending quantity
-class DivergenceError : public std::runtime_error {
- public:
-  DivergenceError(double t, const std::string& what)
-      : std::runtime_error("diverged at t = " + std::to_string(t) + " s: " + what), time(t) {}
-  double time;
-};
-
 class ScenarioRun {
  public:
-  // engine: "mujoco" or "analytic" (overrides the scenario's choice when not empty)
+  // engine: "mujoco" or "analytic" (overrides the scenario's choice when not empty). Throws
+  // InputError for an unknown engine or a duration that is not a whole number of steps.
   explicit ScenarioRun(const Scenario& sc, const std::string& engine = "");
+  ScenarioRun(const ScenarioRun&) = delete;  // the engine holds a pointer to recorder_
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
 
-  // one time step; returns the sample at the step's start time (state before the step). Throws
-  // DivergenceError when the new state is not finite, MuJoCo warns, or it leaves physical bounds.
+  // one time step; returns the sample at the step's start time (state before the step). A failing
+  // step is not counted and throws SimulationFailure (run_failure.h) holding the state before it
+  // and that state's sample:
+  //  * DivergenceError when MuJoCo warns (the warning in words), the new state is not finite, or it
+  //    leaves the model's bounds (status "diverged");
+  //  * status "controller_failed" when the controller cannot compute a command (ControllerError).
   Sample Step();
-  // the sample at the current time, calling the rudder policy once more (for the last row)
+  // the sample at the current time, calling the rudder policy once more (for the last row); throws
+  // SimulationFailure when the controller fails there
   Sample FinalSample();
   bool done() const { return step_ >= n_steps_; }
-  long steps_taken() const { return step_; }
+  long steps_taken() const { return step_; }  // completed steps
   long total_steps() const { return n_steps_; }
-  double time() const;
+  double time() const;  // steps_taken() dt [s]
   State state() const;
   const Scenario& scenario() const { return sc_; }
   const std::string& engine_name() const { return engine_; }
@@ -45,13 +48,31 @@ class ScenarioRun {
   const HierarchicalController* controller() const { return ctrl_; }
 
  private:
+  // the policy as the engine sees it: remembers the last command, which MuJoCo's reset after a bad
+  // number erases from mjData::ctrl
+  class Recorder : public RudderPolicy {
+   public:
+    RudderPolicy* inner = nullptr;
+    double last = NAN;
+    double Update(double t, const State& s) override {
+      last = NAN;
+      last = inner->Update(t, s);
+      return last;
+    }
+  };
+
   Sample Fill(double t, const State& s, double delta) const;
-  void CheckHealth() const;
+  // throws the failure of a step from (t0, s0) with sample `row` when the new state is unhealthy
+  void CheckHealth(double t0, const State& s0, const Sample& row) const;
+  // throws the failure of the controller's update at (t, s)
+  [[noreturn]] void ControllerFailed(const ControllerError& e, double t, const State& s) const;
+  double AppliedDelta() const;  // the deflection of the last command, as the engine applies it
 
   Scenario sc_;
   std::string engine_;
   std::unique_ptr<RudderPolicy> policy_;
   HierarchicalController* ctrl_ = nullptr;  // policy_ when closed loop
+  Recorder recorder_;                       // wraps policy_
   std::unique_ptr<EngineSim> sim_;
   LagrangeModel model_;  // the analytic engine, and the kinematics of the samples
   State analytic_state_;

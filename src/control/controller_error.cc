@@ -1,0 +1,50 @@
+#include "control/controller_error.h"
+
+#include <cstdio>
+
+namespace stratosat {
+
+namespace {
+
+std::string Num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  return buf;
+}
+
+std::string Message(double t, int level, const std::string& quantity, double value,
+                    const std::string& cause) {
+  std::string m = "controller failed at t = " + Num(t) +
+                  " s: " + ControllerError::LevelName(level) + ": " + quantity + " = " +
+                  Num(value) + " is not finite";
+  if (!cause.empty()) m += " (" + cause + ")";
+  return m;
+}
+
+}  // namespace
+
+ControllerError::ControllerError(double t_, int level_, const std::string& quantity_, double value_,
+                                 const std::string& cause_)
+    : std::runtime_error(Message(t_, level_, quantity_, value_, cause_)),
+      t(t_),
+      level(level_),
+      quantity(quantity_),
+      value(value_),
+      cause(cause_) {}
+
+std::string ControllerError::LevelName(int level) {
+  switch (level) {
+    case 1:
+      return "level 1 (balloon tracking, eqs. (5)-(6))";
+    case 2:
+      return "level 2 (tether control, eq. (10))";
+    case 3:
+      return "level 3 (sail yaw reference, eq. (15))";
+    case 4:
+      return "level 4 (yaw control, eq. (17))";
+    default:
+      return "level " + std::to_string(level);
+  }
+}
+
+}  // namespace stratosat
