@@ -20,6 +20,7 @@ stratosat_test(analytic/lagrange_model_test stratosat_analytic)
 stratosat_test(mujoco/mjcf_builder_test stratosat_mujoco)
 stratosat_test(mujoco/engine_model_test stratosat_mujoco)
 stratosat_test(mujoco/force_callbacks_test stratosat_mujoco)
+stratosat_test(mujoco/warning_text_test stratosat_mujoco)
 stratosat_test(validation/engine_vs_analytic_test stratosat_validation)
 
 # hierarchical controller, one test file per level
@@ -28,12 +29,15 @@ stratosat_test(control/balloon_tracking_test stratosat_control)
 stratosat_test(control/tether_control_test stratosat_control)
 stratosat_test(control/sail_yaw_reference_test stratosat_control)
 stratosat_test(control/yaw_control_test stratosat_control)
+stratosat_test(control/controller_error_test stratosat_control)
+stratosat_test(control/controller_preconditions_test stratosat_control)
 
 stratosat_test(io/scenario_test stratosat_sim)
 # every input under fuzz/regressions/ and fuzz/corpus/ through the fuzzer's own function
 stratosat_test(io/fuzz_regression_test stratosat_sim)
 target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/fuzz)
 stratosat_test(sim/scenario_run_test stratosat_sim)
+stratosat_test(sim/run_metrics_test stratosat_sim)
 
 stratosat_test(render/render_test stratosat_render)
 # tools/plot_fig2.py, with a Python that has matplotlib (the pyenv python3 on PATH has none)

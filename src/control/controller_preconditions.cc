@@ -15,8 +15,7 @@ std::string Num(double x) {
   return buf;
 }
 
-const char* kOpenLoopOnly =
-    " for a closed-loop scenario (0 only with [controller] kind = \"open_loop\")";
+const char* kOpenLoopOnly = " in closed loop; 0 only with [controller] kind = \"open_loop\"";
 
 }  // namespace
 
@@ -30,22 +29,21 @@ std::vector<ControllerProblem> ControllerProblems(const Params& p, const Control
   auto zero = [&](double v, const char* key, const char* cmp, const char* law) {
     if (v != 0.0) return;
     const std::string name = std::string(key).substr(std::string(key).find('.') + 1);
-    out.push_back({Source::kParams, key,
-                   "is 0 with the hierarchical controller: " + std::string(law),
-                   name + " " + cmp + kOpenLoopOnly});
+    out.push_back(
+        {Source::kParams, key, "is 0: " + std::string(law), name + " " + cmp + kOpenLoopOnly});
   };
   // level 3, eq. (15): psi_d = atan2(b, a) + A_S^d / (C_SC Q_S S_S), Q_S = rho_S V_S^2 / 2
   zero(p.rho_S, "sail.rho_S", "> 0",
-       "the sail has no dynamic pressure Q_S = rho_S V_S^2 / 2, and eqs. (15) and (17) divide by "
-       "it");
+       "the sail has no dynamic pressure Q_S = rho_S V_S^2 / 2, and the controller's eqs. (15) and "
+       "(17) divide by it");
   zero(p.S_S, "sail.S_S", "> 0",
-       "the sail makes no side force, and eq. (15) divides by C_SC Q_S S_S");
+       "the sail makes no side force, and the controller's eq. (15) divides by C_SC Q_S S_S");
   zero(p.C_SC, "sail.C_SC", "> 0",
-       "the sail makes no side force, and eq. (15) divides by C_SC Q_S S_S");
+       "the sail makes no side force, and the controller's eq. (15) divides by C_SC Q_S S_S");
   // level 4, eq. (17): delta = (N2 + J_z v) / b2, b2 = -x_OR Q_S S_R C_RC cos(beta_S)
   const char* rudder_law =
-      "the rudder makes no yaw moment, and eq. (17) divides by its authority b2 = -x_OR Q_S S_R "
-      "C_RC cos(beta_S)";
+      "the rudder makes no yaw moment, and the controller's eq. (17) divides by its authority b2 = "
+      "-x_OR Q_S S_R C_RC cos(beta_S)";
   zero(p.S_R, "rudder.S_R", "> 0", rudder_law);
   zero(p.C_RC, "rudder.C_RC", "> 0", rudder_law);
   zero(p.x_OR, "rudder.x_OR", "!= 0", rudder_law);
@@ -65,7 +63,7 @@ std::vector<ControllerProblem> ControllerProblems(const Params& p, const Control
                     ? ", and level 2 (eq. (10)) divides by that share"
                     : ""),
            "|1 - x_OA / x_OR| >= " + Num(kMinNetSailForceShare) +
-               " for a closed-loop scenario (the paper's design: 0.8)"});
+               " in closed loop (the paper's design: 0.8)"});
     }
   }
 
@@ -79,11 +77,11 @@ std::vector<ControllerProblem> ControllerProblems(const Params& p, const Control
                      "the sail's airspeed in the steady drift, |V35 - V20| = |" + Num(p.V35) +
                          " - " + Num(p.V20) + "| = " + Num(rel) + " m/s, is below " +
                          Num(kMinSailAirspeed) +
-                         " m/s with the hierarchical controller: the sail's dynamic pressure, by "
+                         " m/s: the sail's dynamic pressure, by "
                          "which eqs. (15) and (17) divide, vanishes, and the airflow would come "
                          "from the sail's own motion instead of the wind shear",
                      "|V35 - V20| >= " + Num(kMinSailAirspeed) +
-                         " m/s for a closed-loop scenario (any winds in open loop)"});
+                         " m/s in closed loop; any winds in open loop"});
     }
   }
 
@@ -98,7 +96,7 @@ std::vector<ControllerProblem> ControllerProblems(const Params& p, const Control
              " m/s: the controller's first update would divide by a vanishing dynamic "
              "pressure (eqs. (15) and (17))",
          "initial velocities giving the sail an airspeed V_S >= " + Num(kMinSailAirspeed) +
-             " m/s in a closed-loop scenario"});
+             " m/s in closed loop"});
   }
 
   // level 1: the maneuver must be resolved by the control period

@@ -14,7 +14,7 @@ namespace {
 
 std::string Num(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
+  std::snprintf(buf, sizeof buf, "%.6g", x == 0.0 ? 0.0 : x);  // "0", never "-0"
   return buf;
 }
 

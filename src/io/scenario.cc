@@ -154,7 +154,7 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
     if (!problems.empty()) {
       const ControllerProblem& pr = problems.front();
       if (pr.source == ControllerProblem::Source::kParams) {
-        throw InputError(s.params_path, pr.key, pr.problem + " (the scenario " + path + " runs it)",
+        throw InputError(s.params_path, pr.key, pr.problem + "; the scenario " + path + " runs the hierarchical controller",
                          pr.accepted);
       }
       const size_t dot = pr.key.find('.');

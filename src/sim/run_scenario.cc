@@ -80,7 +80,9 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   if (!error.empty()) r.summary["error"] = error;
   if (failure) failure->AddTo(r.summary);
   r.summary["wall_time_s"] = wall;
-  r.summary["real_time_factor"] = wall > 0 ? run.time() / wall : 0.0;
+  // null for a run of no steps (nothing was simulated to compare with the wall time)
+  r.summary["real_time_factor"] =
+      wall > 0 && run.steps_taken() > 0 ? nlohmann::json(run.time() / wall) : nlohmann::json();
   // the rows so far stay in the CSV whatever the outcome; summary.json says how the run ended
   csv.Commit();
   AtomicFile js(out.out_dir + "/summary.json");

@@ -105,6 +105,13 @@ Sample ScenarioRun::Step() {
     }
   } catch (const ControllerError& e) {
     ControllerFailed(e, t, s);
+  } catch (const std::exception&) {
+    // an engine error after MuJoCo reset mjData on a bad number (the reset also detaches the
+    // callbacks' context): the warning is the cause, reported as a divergence
+    if (sim_ && !RaisedWarnings(sim_->model(), sim_->data()).empty()) {
+      CheckHealth(t, s, Fill(t, s, AppliedDelta()));
+    }
+    throw;
   }
   Sample sample = Fill(t, s, delta);
   CheckHealth(t, s, sample);

@@ -6,8 +6,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <thread>
+#include <vector>
 
+#include "io/input_error.h"
 #include "sim/interrupt.h"
 #include "sim/run_scenario.h"
 #include "support/scenario_test_support.h"
@@ -16,6 +19,24 @@ namespace stratosat {
 namespace {
 
 constexpr double kDeg = M_PI / 180;
+
+// the data rows of a CSV text (without the header)
+std::vector<std::string> CsvRows(const std::string& csv) {
+  std::vector<std::string> rows;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) rows.push_back(line);
+  return rows;
+}
+
+// field i of a CSV row as a number ("nan" reads as NaN)
+double Field(const std::string& row, int i) {
+  size_t start = 0;
+  for (int k = 0; k < i; ++k) start = row.find(',', start) + 1;
+  const std::string f = row.substr(start, row.find(',', start) - start);
+  return f == "nan" ? NAN : std::stod(f);
+}
 
 // runs a scenario with outputs into a temporary folder
 RunResult RunTo(const Scenario& sc, const std::string& engine, const std::filesystem::path& dir) {
@@ -224,7 +245,180 @@ TEST(ScenarioRunTest, DivergenceStopsWithTimeAndKeepsRows) {
   EXPECT_LT(r.summary["failure_time_s"].get<double>(), 200.0);
   const std::string csv = ReadText((dir / "out" / "timeseries.csv").string());
   EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 1);  // the rows so far are kept
+
+  // the last finite state is the one before the failing step, inside the bounds; the rejected
+  // state (the integrator's own, finite) beyond them; times one step apart (t = k dt computed as
+  // products: 1e-9 s is far above their rounding, 1e-11 s, and far below dt)
+  const double t_fail = r.summary["failure_time_s"], t_last = r.summary["last_finite_time_s"];
+  EXPECT_NEAR(t_fail - t_last, sc.dt, 1e-9);
+  const double z_last = r.summary["last_finite_state"]["q"][2],
+               z_fail = r.summary["failure_state"]["q"][2];
+  EXPECT_GE(-z_last, 35000.0);
+  EXPECT_LE(-z_last, 60000.0);
+  EXPECT_GT(-z_fail, 60000.0);
+  EXPECT_NE(r.summary["error"].get<std::string>().find("last finite state at t = "),
+            std::string::npos);
+  // the CSV ends with the last finite state's row (its time and altitude)
+  const std::vector<std::string> rows = CsvRows(csv);
+  EXPECT_EQ(Field(rows.back(), 0), t_last);
+  EXPECT_EQ(Field(rows.back(), 3), z_last);
+  EXPECT_EQ(r.summary["steps"].get<long>(), std::lround(t_last / sc.dt));
   std::filesystem::remove_all(dir);
+}
+
+// The failure classes of a run (ISSUE8 section 2): each ends with its status, its cause in words,
+// the last finite state (not MuJoCo's reset state), and that state as the CSV's last row.
+
+TEST(ScenarioRunFailureTest, MuJoCoWarningInWordsAndTheLastFiniteState) {
+  // a sail yaw inertia of 1e-9 kg m^2 (accepted: J_z > 0) turned by the sail's yaw moment at a yaw
+  // of 0.5 rad: MuJoCo finds the mass matrix near singular and the accelerations beyond 1e10, and
+  // resets mjData to its initial state q = [0, 0, -35000, 0, 0, 0] at the first step
+  Scenario sc = LoadScenario(PaperScenarioPath());
+  sc.params.J_z = 1e-9;
+  sc.initial.q[kPsi] = 0.5;
+  const auto dir = TempDir("badqacc");
+  const RunResult r = RunTo(sc, "mujoco", dir);
+  const nlohmann::json& s = r.summary;
+  std::cout << s.dump(2) << "\n";
+  EXPECT_EQ(s["status"], "diverged");
+  EXPECT_EQ(s["steps"], 0);
+  EXPECT_EQ(s["failure_time_s"].get<double>(), sc.dt);
+  EXPECT_EQ(s["last_finite_time_s"].get<double>(), 0.0);
+  // the initial state, exactly: not MuJoCo's reset state (y = 0, psi = 0)
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(s["last_finite_state"]["q"][i].get<double>(), sc.initial.q[i]) << i;
+    EXPECT_EQ(s["last_finite_state"]["qd"][i].get<double>(), sc.initial.qd[i]) << i;
+  }
+  EXPECT_FALSE(s.contains("failure_state"));  // the reset state is not reported as the run's
+  // the warning by name, meaning and joint, never "MuJoCo warning 6"
+  bool badqacc = false;
+  for (const auto& w : s["mujoco_warnings"]) {
+    EXPECT_EQ(w["name"].get<std::string>().rfind("mjWARN_", 0), 0u) << w;
+    EXPECT_NE(w["subject"].get<std::string>().find("(joint "), std::string::npos) << w;
+    if (w["name"] == "mjWARN_BADQACC") {
+      badqacc = true;
+      EXPECT_NE(w["meaning"].get<std::string>().find("bad qacc"), std::string::npos);
+    }
+  }
+  EXPECT_TRUE(badqacc) << s["mujoco_warnings"];
+  const std::string error = s["error"];
+  EXPECT_NE(error.find("diverged at t = 0.1 s: MuJoCo warning mjWARN_"), std::string::npos)
+      << error;
+  EXPECT_EQ(error.find("MuJoCo warning 6"), std::string::npos) << error;
+  EXPECT_NE(error.find("last finite state at t = 0 s: q = [0, 1000, -35000, 0, 0, 0.5]"),
+            std::string::npos)
+      << error;
+  // the CSV: the initial state as its only row; the metrics: nothing measured
+  const std::vector<std::string> rows = CsvRows(ReadText((dir / "timeseries.csv").string()));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(Field(rows[0], 0), 0.0);
+  EXPECT_EQ(Field(rows[0], 2), 1000.0);
+  EXPECT_EQ(Field(rows[0], 6), 0.5);
+  EXPECT_TRUE(std::isfinite(Field(rows[0], 13)));  // the command applied in the failed step
+  EXPECT_TRUE(s["max_abs_tracking_error_m"].is_null());
+  EXPECT_TRUE(s["betaS_plus_delta_within_10deg"].is_null());
+  std::filesystem::remove_all(dir);
+}
+
+// the paper scenario with the sail's air density 0, which the scenario loader rejects for a
+// closed-loop scenario (exit 2): built in code to reach the controller's own failure
+Scenario NoSailDensity() {
+  Scenario sc = LoadScenario(PaperScenarioPath());
+  sc.params.rho_S = 0.0;
+  return sc;
+}
+
+void CheckControllerFailureAtTheFirstStep(const std::string& engine) {
+  const Scenario sc = NoSailDensity();
+  const auto dir = TempDir("ctrl_fail");
+  const RunResult r = RunTo(sc, engine, dir);
+  const nlohmann::json& s = r.summary;
+  std::cout << s.dump(2) << "\n";
+  EXPECT_FALSE(r.completed);
+  EXPECT_EQ(s["status"], "controller_failed");
+  EXPECT_EQ(s["controller_failure"]["level"], 3);
+  EXPECT_EQ(s["controller_failure"]["quantity"], "psi_d");
+  EXPECT_EQ(s["failure_time_s"].get<double>(), 0.0);
+  EXPECT_EQ(s["steps"], 0);
+  const std::string error = s["error"];
+  EXPECT_EQ(error.rfind("controller failed at t = 0 s: level 3", 0), 0u) << error;
+  EXPECT_NE(error.find("dynamic pressure Q_S = 0 Pa"), std::string::npos) << error;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(s["last_finite_state"]["q"][i].get<double>(), sc.initial.q[i]) << i;
+  }
+  // the initial state as the only row, with no command (nan), never delta = 0
+  const std::vector<std::string> rows = CsvRows(ReadText((dir / "timeseries.csv").string()));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(Field(rows[0], 0), 0.0);
+  EXPECT_EQ(Field(rows[0], 2), 1000.0);
+  EXPECT_TRUE(std::isnan(Field(rows[0], 13))) << rows[0];
+  EXPECT_TRUE(std::isfinite(Field(rows[0], 14)));  // y_d was computed
+  EXPECT_TRUE(s["rudder_peak_deg"].is_null());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioRunFailureTest, ControllerFailureAnalytic) {
+  CheckControllerFailureAtTheFirstStep("analytic");
+}
+
+// the controller runs inside mjcb_control: its exception must cross mj_step (helper C's callback
+// catches it and rethrows after the step)
+TEST(ScenarioRunFailureTest, ControllerFailureMuJoCo) {
+  CheckControllerFailureAtTheFirstStep("mujoco");
+}
+
+TEST(ScenarioRunFailureTest, ControllerFailureIsNeverACommandOfZero) {
+  // the old behaviour, delta = 0 and status "completed", in one direct step
+  ScenarioRun run(NoSailDensity(), "analytic");
+  try {
+    run.Step();
+    FAIL() << "no failure";
+  } catch (const SimulationFailure& e) {
+    EXPECT_EQ(e.failure.status, "controller_failed");
+    EXPECT_TRUE(std::isnan(e.failure.last_sample.delta));
+  }
+  EXPECT_EQ(run.steps_taken(), 0);
+}
+
+void CheckNoSteps(const std::string& engine) {
+  // duration 0: no step, the initial state as the one row, a controller command for it, and no
+  // metrics (nothing was measured over time)
+  Scenario sc = LoadScenario(PaperScenarioPath());
+  sc.duration = 0.0;
+  const auto dir = TempDir("nosteps");
+  const RunResult r = RunTo(sc, engine, dir);
+  const nlohmann::json& s = r.summary;
+  EXPECT_TRUE(r.completed);
+  EXPECT_EQ(s["steps"], 0);
+  EXPECT_EQ(s["simulated_time_s"].get<double>(), 0.0);
+  EXPECT_EQ(s["metric_samples"], 0);
+  for (const char* key : {"max_abs_tracking_error_m", "final_tracking_error_m", "rudder_peak_deg",
+                          "rudder_peak_after_1s_deg", "max_abs_betaS_plus_delta_deg",
+                          "betaS_plus_delta_within_10deg", "beta_peak_rad", "psi_peak_deg",
+                          "alpha_peak_rad", "altitude_excursion_m", "real_time_factor"}) {
+    EXPECT_TRUE(s[key].is_null()) << key << " = " << s[key];
+  }
+  const std::vector<std::string> rows = CsvRows(ReadText((dir / "timeseries.csv").string()));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(Field(rows[0], 0), 0.0);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(Field(rows[0], 1 + i), sc.initial.q[i]) << i;
+  EXPECT_TRUE(std::isfinite(Field(rows[0], 13)));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioRunFailureTest, NoStepsMuJoCo) { CheckNoSteps("mujoco"); }
+
+TEST(ScenarioRunFailureTest, NoStepsAnalytic) { CheckNoSteps("analytic"); }
+
+TEST(ScenarioRunFailureTest, DurationOffTheTimeGridIsRejected) {
+  // a Scenario built in code is held to the loader's grid (scenario.h, kWholeStepTolerance)
+  Scenario sc = LoadScenario(PaperScenarioPath());
+  sc.duration = 10.05;
+  EXPECT_THROW(ScenarioRun(sc, "analytic"), InputError);
+  sc.duration = 1e300;  // checked in double: no overflow of the step count
+  EXPECT_THROW(ScenarioRun(sc, "analytic"), InputError);
+  sc.duration = 0.3;  // 2.9999999999999996 steps of 0.1: whole within the tolerance
+  EXPECT_EQ(ScenarioRun(sc, "analytic").total_steps(), 3);
 }
 
 TEST(ScenarioRunTest, BitIdenticalRerunsAndThreads) {
