@@ -106,7 +106,10 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
   s.dt = in.Number("simulation", "dt", kMinTimeStep, false, kMaxTimeStep, "s");
   // the step count is checked in double before it becomes an integer
   if (s.duration / s.dt > kMaxSteps) {
-    throw InputError(path, "simulation.duration", "more than 1e9 steps", "duration / dt <= 1e9");
+    throw InputError(
+        path, "simulation.duration" + TomlInput::Line(*in.Node("simulation", "duration")),
+        "duration / dt = " + GridNum(s.duration / s.dt) + " steps: more than 1e9 steps",
+        "duration / dt <= 1e9");
   }
   RequireWholeSteps(in, "simulation", "duration", s.duration, s.dt, 0);
   s.integrator = in.Choice("simulation", "integrator", {"RK4", "Euler"});
@@ -154,8 +157,10 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
     if (!problems.empty()) {
       const ControllerProblem& pr = problems.front();
       if (pr.source == ControllerProblem::Source::kParams) {
-        throw InputError(s.params_path, pr.key, pr.problem + "; the scenario " + path + " runs the hierarchical controller",
-                         pr.accepted);
+        throw InputError(
+            s.params_path, pr.key,
+            pr.problem + "; the scenario " + path + " runs the hierarchical controller",
+            pr.accepted);
       }
       const size_t dot = pr.key.find('.');
       const toml::node* n = in.Node(pr.key.substr(0, dot), pr.key.substr(dot + 1));

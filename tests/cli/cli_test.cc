@@ -332,6 +332,196 @@ INSTANTIATE_TEST_SUITE_P(Table, CliBadInput, ::testing::ValuesIn(Cases()),
                            return std::string(i.param.name);
                          });
 
+// ISSUE8 section 2, bad input the controller or the time grid cannot use: a table of its own
+// (the same checks as the table above: exit 2, the file and key named, nothing left behind)
+std::string ShortScenarioWith(const fs::path& d, const std::string& from, const std::string& to) {
+  return WriteScenario(d, Replace(ShortScenario(), from, to));
+}
+
+Invocation ParamsCase(const fs::path& d, const std::string& from, const std::string& to,
+                      const std::string& key, const std::string& detail) {
+  const std::string s = ScenarioWithParams(d, ParamsWith(from, to));
+  return Invocation{RunArgs(s, d),
+                    {(d / "params.toml").string() + ": " + key, detail,
+                     "runs the hierarchical controller", "accepted: "}};
+}
+
+const std::vector<CliCase>& FailureCases() {
+  static const std::vector<CliCase> cases = {
+      {"closed_loop_rho_S_zero",
+       [](const fs::path& d) {
+         return ParamsCase(d, "rho_S = 0.00846", "rho_S = 0.0", "sail.rho_S",
+                           "no dynamic pressure");
+       }},
+      {"closed_loop_C_SC_zero",
+       [](const fs::path& d) {
+         return ParamsCase(d, "C_SC = 6.283185307179586", "C_SC = 0.0", "sail.C_SC",
+                           "no side force");
+       }},
+      {"closed_loop_S_R_zero",
+       [](const fs::path& d) {
+         return ParamsCase(d, "S_R = 2.0", "S_R = 0.0", "rudder.S_R", "no yaw moment");
+       }},
+      {"closed_loop_x_OR_zero",
+       [](const fs::path& d) {
+         return ParamsCase(d, "x_OR = -3.43", "x_OR = 0.0", "rudder.x_OR", "no yaw moment");
+       }},
+      {"closed_loop_V20_equals_V35",
+       [](const fs::path& d) {
+         return ParamsCase(d, "V20 = 5.0", "V20 = 30.0", "wind.V20",
+                           "|V35 - V20| = |30 - 30| = 0 m/s");
+       }},
+      {"closed_loop_sail_centre_at_rudder",
+       [](const fs::path& d) {
+         return ParamsCase(d, "x_OA = -0.686", "x_OA = -3.43", "rudder.x_OR", "net lateral force");
+       }},
+      {"t_s_below_dt",
+       [](const fs::path& d) {
+         const std::string s = ShortScenarioWith(d, "t_s = 10000.0", "t_s = 0.05");
+         return Invocation{RunArgs(s, d),
+                           {s, "trajectory.t_s", "100 control periods", "accepted: t_s >= 100 dt"}};
+       }},
+      {"no_initial_airspeed_at_the_sail",
+       [](const fs::path& d) {
+         const std::string s = ShortScenarioWith(d, "xd = 30.0 ", "xd = 5.0 ");
+         return Invocation{RunArgs(s, d), {s, "initial.xd", "V_S = 0 m/s"}};
+       }},
+      {"duration_not_whole_steps",
+       [](const fs::path& d) {
+         const std::string s = ShortScenarioWith(d, "duration = 10.0", "duration = 10.05");
+         return Invocation{RunArgs(s, d),
+                           {s, "simulation.duration", "not a whole number of time steps",
+                            "nearest: 10 or 10.1 s"}};
+       }},
+      {"sample_interval_not_whole_steps",
+       [](const fs::path& d) {
+         const std::string s =
+             ShortScenarioWith(d, "sample_interval = 1.0", "sample_interval = 0.25");
+         return Invocation{RunArgs(s, d), {s, "output.sample_interval", "nearest: 0.2 or 0.3 s"}};
+       }},
+      {"sample_interval_below_dt",
+       [](const fs::path& d) {
+         const std::string s =
+             ShortScenarioWith(d, "sample_interval = 1.0", "sample_interval = 0.01");
+         return Invocation{RunArgs(s, d), {s, "output.sample_interval", "nearest: 0.1 s"}};
+       }},
+      {"dt_below_a_microsecond",
+       [](const fs::path& d) {
+         const std::string s = ShortScenarioWith(d, "dt = 0.1", "dt = 1e-9");
+         return Invocation{RunArgs(s, d), {s, "simulation.dt", "1e-06 <= dt <= 0.5 s"}};
+       }},
+      {"step_count_beyond_1e9",
+       [](const fs::path& d) {
+         std::string text = Replace(PaperScenarioText(), "duration = 10000.0", "duration = 1e7");
+         const std::string s = WriteScenario(d, Replace(text, "dt = 0.1", "dt = 0.001"));
+         return Invocation{RunArgs(s, d), {s, "simulation.duration", "more than 1e9 steps"}};
+       }},
+  };
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(ControllerAndTimeGrid, CliBadInput, ::testing::ValuesIn(FailureCases()),
+                         [](const ::testing::TestParamInfo<CliCase>& i) {
+                           return std::string(i.param.name);
+                         });
+
+// ISSUE8 section 2, runs that fail or measure nothing: what they say and write
+nlohmann::json SummaryOf(const fs::path& out) {
+  return nlohmann::json::parse(ReadText((out / "summary.json").string()));
+}
+
+std::vector<std::string> CsvLines(const fs::path& out) {
+  std::istringstream csv(ReadText((out / "timeseries.csv").string()));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(csv, l);) lines.push_back(l);
+  return lines;
+}
+
+TEST(CliFailureTest, DivergenceNamesMuJoCosWarningAndTheLastFiniteState) {
+  // a sail yaw inertia of 1e-9 kg m^2 at a yaw of 0.5 rad: MuJoCo resets mjData at the first step
+  // (scenario_run_test.cc)
+  const fs::path dir = TempDir("cli_badqacc");
+  Write(dir / "params.toml", ParamsWith("J_z = 226.9", "J_z = 1e-9"));
+  const std::string s = WriteScenario(
+      dir, Replace(Replace(ShortScenario(), kParamsPath, (dir / "params.toml").string()),
+                   "psi = 0.0 ", "psi = 0.5 "));
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("error: diverged at t = 0.1 s: MuJoCo warning mjWARN_"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("(joint "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("MuJoCo warning 6"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("last finite state at t = 0 s: q = [0, 1000, -35000, 0, 0, 0.5]"),
+            std::string::npos)
+      << r.err;
+  const nlohmann::json j = SummaryOf(dir / "out");
+  EXPECT_EQ(j["status"], "diverged");
+  EXPECT_EQ(j["last_finite_state"]["q"][5].get<double>(), 0.5);
+  EXPECT_EQ(j["last_finite_state"]["q"][1].get<double>(), 1000.0);
+  EXPECT_TRUE(j["max_abs_tracking_error_m"].is_null());
+  const std::vector<std::string> lines = CsvLines(dir / "out");
+  ASSERT_EQ(lines.size(), 2u);  // the header and the initial state
+  EXPECT_EQ(lines[1].substr(0, 16), "0,0,1000,-35000,");
+  fs::remove_all(dir);
+}
+
+TEST(CliFailureTest, ControllerFailureExitsWith3AndItsCause) {
+  // rho_S = 1e-300 kg/m^3 passes the parameter checks (not 0) but leaves the rudder an authority
+  // b2 ~ 1e-296 N m/rad: eq. (17) overflows at the first update. Never a rudder of 0 and "completed".
+  const fs::path dir = TempDir("cli_ctrl_fail");
+  const std::string s = ScenarioWithParams(dir, ParamsWith("rho_S = 0.00846", "rho_S = 1e-300"));
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("error: controller failed at t = 0 s: level 4 (yaw control, eq. (17))"),
+            std::string::npos)
+      << r.err;
+  const nlohmann::json j = SummaryOf(dir / "out");
+  EXPECT_EQ(j["status"], "controller_failed");
+  EXPECT_FALSE(j["completed"].get<bool>());
+  EXPECT_EQ(j["controller_failure"]["level"], 4);
+  EXPECT_EQ(j["controller_failure"]["quantity"], "delta");
+  const std::vector<std::string> lines = CsvLines(dir / "out");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NE(lines[1].find(",nan,"), std::string::npos) << lines[1];  // no command, not 0
+  fs::remove_all(dir);
+}
+
+TEST(CliFailureTest, RunWithoutStepsWritesTheInitialStateAndNullMetrics) {
+  const fs::path dir = TempDir("cli_nosteps");
+  const std::string s =
+      WriteScenario(dir, Replace(ShortScenario(), "duration = 10.0", "duration = 0.0"));
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = SummaryOf(dir / "out");
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_EQ(j["steps"], 0);
+  for (const char* key : {"max_abs_tracking_error_m", "rudder_peak_deg", "beta_peak_rad",
+                          "betaS_plus_delta_within_10deg", "altitude_excursion_m"}) {
+    EXPECT_TRUE(j[key].is_null()) << key << " = " << j[key];
+  }
+  const std::vector<std::string> lines = CsvLines(dir / "out");
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1].substr(0, 16), "0,0,1000,-35000,");
+  fs::remove_all(dir);
+}
+
+TEST(CliFailureTest, OpenLoopRunsWithoutSailForceOrWindShear) {
+  // the controller's preconditions are not physics: a constant rudder with no sail force (rho_S =
+  // 0) and no wind shear (V20 = V35) is a valid run
+  const fs::path dir = TempDir("cli_open_loop");
+  std::string params = ParamsWith("rho_S = 0.00846", "rho_S = 0.0");
+  params = Replace(params, "V20 = 5.0", "V20 = 30.0");
+  Write(dir / "params.toml", params);
+  std::string text = ReadText(std::string(STRATOSAT_SOURCE_DIR) + "/scenarios/open_loop_demo.toml");
+  text = Replace(text, "params = \"../models/params.toml\"",
+                 "params = \"" + (dir / "params.toml").string() + "\"");
+  text = Replace(text, "duration = 2000.0", "duration = 10.0");
+  const CliResult r = RunCli(RunArgs(WriteScenario(dir, text), dir), dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(SummaryOf(dir / "out")["status"], "completed");
+  fs::remove_all(dir);
+}
+
 TEST(CliTest, TableCoversTheIssue) {
   // the issue asks for >= 12 command-line cases (and >= 30 across all the bad-input tables)
   EXPECT_GE(Cases().size(), 12u);

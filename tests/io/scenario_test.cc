@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+
 #include "io/input_error.h"
 #include "support/scenario_test_support.h"
 
@@ -92,6 +95,163 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"params_missing", "name = \"paper_orbit_change\"", "name = \"x\"\nparams_x = 1",
                 "scenario.params_x"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+// Values the controller or the time grid cannot use (ISSUE8 section 2): exit 2 naming the key,
+// with the reason and what is accepted.
+struct DetailCase {
+  const char* name;
+  const char* from;
+  const char* to;
+  const char* key;     // must appear in the message
+  const char* detail;  // and so must this
+};
+
+class ScenarioUnusableInput : public ::testing::TestWithParam<DetailCase> {};
+
+TEST_P(ScenarioUnusableInput, ClearError) {
+  const DetailCase& c = GetParam();
+  const std::string text = PaperScenarioText(c.from, c.to);
+  ASSERT_FALSE(text.empty()) << "case text not found: " << c.from;
+  const auto dir = TempDir("scenario");
+  const std::string path = WriteScenario(dir, text);
+  try {
+    LoadScenario(path);
+    ADD_FAILURE() << c.name << ": no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    std::cout << msg << "\n";
+    EXPECT_EQ(msg.rfind(path + ": " + c.key, 0), 0u) << msg;
+    EXPECT_NE(msg.find(c.detail), std::string::npos) << msg;
+    EXPECT_NE(msg.find("(accepted: "), std::string::npos) << msg;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, ScenarioUnusableInput,
+    ::testing::Values(
+        // time grids: whole numbers of steps, the nearest accepted values in the message
+        DetailCase{"duration_off_grid", "duration = 10000.0", "duration = 10000.05",
+                   "simulation.duration", "nearest: 10000 or 10000.1 s"},
+        DetailCase{"duration_below_one_step", "duration = 10000.0", "duration = 0.05",
+                   "simulation.duration", "nearest: 0 or 0.1 s"},
+        DetailCase{"sample_interval_off_grid", "sample_interval = 1.0", "sample_interval = 0.25",
+                   "output.sample_interval", "nearest: 0.2 or 0.3 s"},
+        DetailCase{"sample_interval_below_dt", "sample_interval = 1.0", "sample_interval = 0.05",
+                   "output.sample_interval", "nearest: 0.1 s"},
+        DetailCase{"dt_below_a_microsecond", "dt = 0.1", "dt = 1e-7", "simulation.dt",
+                   "1e-06 <= dt <= 0.5 s"},
+        DetailCase{"too_many_steps", "dt = 0.1", "dt = 1e-6", "simulation.duration",
+                   "more than 1e9 steps"},
+        // the controller's laws
+        DetailCase{"t_s_below_dt", "t_s = 10000.0", "t_s = 0.05", "trajectory.t_s",
+                   "shorter than 100 control periods"},
+        DetailCase{"t_s_few_control_periods", "t_s = 10000.0", "t_s = 5.0", "trajectory.t_s",
+                   "t_s >= 100 dt = 10 s"},
+        DetailCase{"no_initial_airspeed_at_the_sail", "xd = 30.0 ", "xd = 5.0 ", "initial.xd",
+                   "V_S = 0 m/s"}),
+    [](const ::testing::TestParamInfo<DetailCase>& i) { return std::string(i.param.name); });
+
+TEST(ScenarioTest, TimeGridToleranceAcceptsDecimalRounding) {
+  // 0.3 / 0.1 = 2.9999999999999996 and 10000 / 0.1: whole within kWholeStepTolerance
+  EXPECT_EQ(WholeStepCount(0.3, 0.1), 3);
+  EXPECT_EQ(WholeStepCount(10000.0, 0.1), 100000);
+  EXPECT_EQ(WholeStepCount(0.0, 0.1), 0);
+  EXPECT_EQ(WholeStepCount(1e8, 0.1), 1000000000);
+  // half a step, a thousandth of a step, any fraction of a single step: not whole
+  EXPECT_EQ(WholeStepCount(10.05, 0.1), -1);
+  EXPECT_EQ(WholeStepCount(100.0001, 0.1), -1);
+  EXPECT_EQ(WholeStepCount(1e-3, 0.1), -1);
+  // 1e-9 of a step off at a million steps: within the tolerance, 1e-12 * 1e6 = 1e-6 step
+  EXPECT_EQ(WholeStepCount(0.1 * (1e6 + 1e-9), 0.1), 1000000);
+  // NaN, negative and absurd counts: -1, and no integer overflow
+  EXPECT_EQ(WholeStepCount(NAN, 0.1), -1);
+  EXPECT_EQ(WholeStepCount(-1.0, 0.1), -1);
+  EXPECT_EQ(WholeStepCount(1e300, 1e-6), -1);
+  EXPECT_EQ(WholeStepCount(1.0, 0.0), -1);
+}
+
+TEST(ScenarioTest, ZeroDurationAndWholeSampleIntervalsLoad) {
+  const auto dir = TempDir("scenario");
+  std::string text = PaperScenarioText("duration = 10000.0", "duration = 0.0");
+  EXPECT_EQ(LoadScenario(WriteScenario(dir, text)).duration, 0.0);
+  text = PaperScenarioText("sample_interval = 1.0", "sample_interval = 0.3");
+  EXPECT_EQ(LoadScenario(WriteScenario(dir, text)).sample_interval, 0.3);
+  text = PaperScenarioText("t_s = 10000.0", "t_s = 10.0");  // 100 dt exactly
+  EXPECT_EQ(LoadScenario(WriteScenario(dir, text)).trajectory.t_s, 10.0);
+  std::filesystem::remove_all(dir);
+}
+
+// Parameter values the parameter file accepts (valid physics in open loop) but the controller
+// cannot use: in a closed-loop scenario they are bad input naming the parameter file and key.
+struct ParamsCase {
+  const char* name;
+  const char* from;  // in models/params.toml
+  const char* to;
+  const char* key;
+};
+
+const ParamsCase kControllerParams[] = {
+    {"rho_S_zero", "rho_S = 0.00846", "rho_S = 0.0", "sail.rho_S"},
+    {"C_SC_zero", "C_SC = 6.283185307179586", "C_SC = 0.0", "sail.C_SC"},
+    {"S_R_zero", "S_R = 2.0", "S_R = 0.0", "rudder.S_R"},
+    {"C_RC_zero", "C_RC = 6.283185307179586", "C_RC = 0.0", "rudder.C_RC"},
+    {"x_OR_zero", "x_OR = -3.43", "x_OR = 0.0", "rudder.x_OR"},
+    {"x_OA_at_x_OR", "x_OA = -0.686", "x_OA = -3.43", "rudder.x_OR"},
+    {"V20_equals_V35", "V20 = 5.0", "V20 = 30.0", "wind.V20"},
+    {"V20_near_V35", "V20 = 5.0", "V20 = 29.5", "wind.V20"},
+};
+
+// the scenario `scenario_path` (a committed one) using params.toml mutated by c, in dir
+std::string WithParams(const std::filesystem::path& dir, const std::string& scenario_path,
+                       const ParamsCase& c) {
+  const std::string params_path = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+  std::string params = ReadText(params_path);
+  const auto pos = params.find(c.from);
+  EXPECT_NE(pos, std::string::npos) << c.from;
+  params.replace(pos, std::string(c.from).size(), c.to);
+  std::ofstream(dir / "params.toml") << params;
+  std::string text = ReadText(scenario_path);
+  const std::string rel = "params = \"../models/params.toml\"";
+  text.replace(text.find(rel), rel.size(), "params = \"params.toml\"");
+  return WriteScenario(dir, text);
+}
+
+class ControllerParamsInput : public ::testing::TestWithParam<ParamsCase> {};
+
+TEST_P(ControllerParamsInput, ClosedLoopRejectsNamingTheParameterFile) {
+  const ParamsCase& c = GetParam();
+  const auto dir = TempDir("scenario_params");
+  const std::string path = WithParams(dir, PaperScenarioPath(), c);
+  try {
+    LoadScenario(path);
+    ADD_FAILURE() << c.name << ": no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    std::cout << msg << "\n";
+    EXPECT_EQ(msg.rfind((dir / "params.toml").string() + ": " + c.key + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("the scenario " + path + " runs the hierarchical controller"),
+              std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("(accepted: "), std::string::npos) << msg;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST_P(ControllerParamsInput, OpenLoopAcceptsThePhysics) {
+  // no sail or rudder force, or no wind shear: valid physics for a constant rudder
+  const ParamsCase& c = GetParam();
+  const auto dir = TempDir("scenario_params");
+  const std::string path =
+      WithParams(dir, std::string(STRATOSAT_SOURCE_DIR) + "/scenarios/open_loop_demo.toml", c);
+  EXPECT_NO_THROW(LoadScenario(path));
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Table, ControllerParamsInput, ::testing::ValuesIn(kControllerParams),
+                         [](const ::testing::TestParamInfo<ParamsCase>& i) {
+                           return std::string(i.param.name);
+                         });
 
 TEST(ScenarioTest, MissingParamsFileNamesIt) {
   const auto dir = TempDir("scenario");

@@ -197,6 +197,50 @@ TEST(ParamsTest, BadInputsAreRejectedWithUsefulMessages) {
   }
 }
 
+// Where the loader accepts 0 (ISSUE8 section 2): only where 0 is valid physics in open loop (no
+// drag, no sail or rudder force, no arm, no wind, no wind shear). What the hierarchical controller
+// needs on top of that is checked with the scenario, which knows whether it runs in closed loop
+// (control/controller_preconditions.h; tests/io/scenario_test.cc).
+TEST(ParamsTest, ZeroOnlyWhereOpenLoopPhysicsHasIt) {
+  const std::string good = ReadFile(kParamsPath);
+  const char* rejected[][2] = {
+      {"m_B = 4430.0", "balloon.m_B"}, {"g_B = 9.694", "balloon.g_B"},
+      {"S_B = 6496.3", "balloon.S_B"}, {"m_T = 22.5", "tether.m_T"},
+      {"g_T = 9.718", "tether.g_T"},   {"m_S = 90.0", "sail.m_S"},
+      {"g_S = 9.740", "sail.g_S"},     {"J_z = 226.9", "sail.J_z"},
+      {"S_S = 6.05", "sail.S_S"},      {"delta_max = 0.5235987755982988", "rudder.delta_max"},
+  };
+  for (const auto& r : rejected) {
+    const std::string from = r[0];
+    const std::string to = from.substr(0, from.find('=')) + "= 0.0";
+    try {
+      ParseParams(ReplaceOnce(good, from, to), "test.toml");
+      ADD_FAILURE() << to << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(r[1]), std::string::npos) << e.what();
+    }
+  }
+  const char* accepted[] = {"m_added = 2215.0",
+                            "rho_B = 0.00846",
+                            "C_Bx = 0.5",
+                            "rho_S = 0.00846",
+                            "C_SC = 6.283185307179586",
+                            "S_R = 2.0",
+                            "C_RC = 6.283185307179586",
+                            "x_OA = -0.686",
+                            "x_OR = -3.43",
+                            "V35 = 30.0",
+                            "V20 = 5.0"};
+  for (const char* from : accepted) {
+    const std::string f = from;
+    const std::string to = f.substr(0, f.find('=')) + "= 0.0";
+    EXPECT_NO_THROW(ParseParams(ReplaceOnce(good, f, to), "test.toml")) << to;
+  }
+  // no wind shear: V20 = V35
+  const Params p = ParseParams(ReplaceOnce(good, "V20 = 5.0", "V20 = 30.0"), "test.toml");
+  EXPECT_EQ(p.V20, p.V35);
+}
+
 TEST(ParamsTest, SyntaxErrorNamesTheLine) {
   const std::string good = ReadFile(kParamsPath);
   const std::string text = ReplaceOnce(good, "S_S = 6.05", "S_S = 6.05.1");
