@@ -99,16 +99,29 @@ std::vector<ControllerProblem> ControllerProblems(const Params& p, const Control
              " m/s in closed loop"});
   }
 
-  // level 1: the maneuver must be resolved by the control period
-  if (traj.kind == Trajectory::Kind::kTanh && !(traj.t_s >= kMinManeuverControlPeriods * dt)) {
-    out.push_back({Source::kScenario, "trajectory.t_s",
-                   "t_s = " + Num(traj.t_s) + " s is shorter than " +
-                       Num(kMinManeuverControlPeriods) +
-                       " control periods (simulation.dt = " + Num(dt) +
-                       " s): the maneuver's time constant t_s / 10 would span fewer than 10 "
-                       "controller updates",
-                   "t_s >= " + Num(kMinManeuverControlPeriods) +
-                       " dt = " + Num(kMinManeuverControlPeriods * dt) + " s"});
+  // level 1: the maneuver must be resolved by the control period, and by the central differences
+  // of the feed-forward (sail_yaw_reference.h, step h = fd_step) when they are used
+  if (traj.kind == Trajectory::Kind::kTanh) {
+    const bool fd = c.feedforward == ControllerConfig::Feedforward::kDesignModel;
+    if (!(traj.t_s >= kMinManeuverControlPeriods * dt)) {
+      out.push_back({Source::kScenario, "trajectory.t_s",
+                     "t_s = " + Num(traj.t_s) + " s is shorter than " +
+                         Num(kMinManeuverControlPeriods) +
+                         " control periods (simulation.dt = " + Num(dt) +
+                         " s): the maneuver's time constant t_s / 10 would span fewer than 10 "
+                         "controller updates",
+                     "t_s >= " + Num(kMinManeuverControlPeriods) +
+                         " dt = " + Num(kMinManeuverControlPeriods * dt) + " s"});
+    } else if (fd && !(traj.t_s >= kMinManeuverControlPeriods * c.fd_step)) {
+      out.push_back({Source::kScenario, "trajectory.t_s",
+                     "t_s = " + Num(traj.t_s) + " s is shorter than " +
+                         Num(kMinManeuverControlPeriods) +
+                         " steps of the feed-forward's central differences (h = " + Num(c.fd_step) +
+                         " s, sail_yaw_reference.h): psi_d' and psi_d'' would not resolve the "
+                         "maneuver's time constant t_s / 10",
+                     "t_s >= " + Num(kMinManeuverControlPeriods * c.fd_step) +
+                         " s, or [controller] feedforward = \"none\""});
+    }
   }
   return out;
 }

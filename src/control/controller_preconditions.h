@@ -50,6 +50,8 @@ inline constexpr double kMinNetSailForceShare = 0.01;
 
 // Shortest maneuver in control periods, t_s >= 100 dt: the tanh's time constant t_s / 10 then spans
 // at least 10 controller updates, so y_d moves by at most 5% of the maneuver between two updates.
+// The same for the feed-forward's central differences (ControllerConfig::fd_step = 0.01 s):
+// t_s >= 100 fd_step = 1 s when they are used.
 inline constexpr double kMinManeuverControlPeriods = 100.0;
 
 // one value that makes the controller undefined or degenerate

@@ -163,6 +163,18 @@ TEST(ControllerPreconditionsTest, ManeuverShorterThanHundredControlPeriods) {
   EXPECT_EQ(Problems(TestParams(), {}, t).size(), 1u);
   t.t_s = 10.0;  // 100 dt: accepted (0.1 * 100 = 10 exactly in double)
   EXPECT_TRUE(Problems(TestParams(), {}, t).empty());
+  // with a step of 1 ms the control period resolves t_s = 0.5 s, the feed-forward's central
+  // differences (h = 0.01 s) do not; without feed-forward there are none
+  t.t_s = 0.5;
+  EXPECT_TRUE(ControllerProblems(TestParams(), {}, t, 1e-3, PaperInitial()).size() == 1u);
+  EXPECT_NE(ControllerProblems(TestParams(), {}, t, 1e-3, PaperInitial())[0].problem.find(
+                "central differences"),
+            std::string::npos);
+  ControllerConfig no_ff;
+  no_ff.feedforward = ControllerConfig::Feedforward::kNone;
+  EXPECT_TRUE(ControllerProblems(TestParams(), no_ff, t, 1e-3, PaperInitial()).empty());
+  t.t_s = 1.0;  // 100 h
+  EXPECT_TRUE(ControllerProblems(TestParams(), {}, t, 1e-3, PaperInitial()).empty());
   // a constant trajectory has no t_s
   t.kind = Trajectory::Kind::kConstant;
   t.t_s = 1e-6;
