@@ -28,7 +28,12 @@ struct Spec {
 
 // Ranges are physical plausibility bounds, wide enough for any stratospheric-satellite design study
 // and tight enough to catch unit mistakes (a length in km, a mass in g) and sign errors. Air
-// densities may be zero (aerodynamics off, used by the conservation checks).
+// densities may be zero (aerodynamics off, used by the conservation checks). Zero is accepted only
+// where it is valid physics in open loop: no density or drag (rho_B, C_Bx, rho_S), no sail or
+// rudder force (C_SC, S_R, C_RC), no arm (x_OA, x_OR), no wind or no wind shear (V35, V20, V35 =
+// V20). What the hierarchical controller needs beyond that (rho_S, C_SC, S_R, C_RC, x_OR != 0,
+// |V35 - V20| >= 1 m/s, ...) is checked with the scenario, which knows whether it runs in closed
+// loop (control/controller_preconditions.h).
 const std::vector<Spec>& Specs() {
   static const std::vector<Spec> specs = {
       {"balloon", "m_B", "kg", 0, true, 1e6, &Params::m_B},

@@ -410,6 +410,22 @@ TEST(ScenarioRunFailureTest, NoStepsMuJoCo) { CheckNoSteps("mujoco"); }
 
 TEST(ScenarioRunFailureTest, NoStepsAnalytic) { CheckNoSteps("analytic"); }
 
+TEST(ScenarioRunFailureTest, ControllerFailureAtTheFinalSample) {
+  // no step, so the controller first runs for the final row: its failure ends the run there too,
+  // with the initial state as the row and no command
+  Scenario sc = NoSailDensity();
+  sc.duration = 0.0;
+  const auto dir = TempDir("ctrl_final");
+  const RunResult r = RunTo(sc, "analytic", dir);
+  EXPECT_EQ(r.summary["status"], "controller_failed");
+  EXPECT_EQ(r.summary["steps"], 0);
+  const std::vector<std::string> rows = CsvRows(ReadText((dir / "timeseries.csv").string()));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(Field(rows[0], 2), 1000.0);
+  EXPECT_TRUE(std::isnan(Field(rows[0], 13)));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ScenarioRunFailureTest, DurationOffTheTimeGridIsRejected) {
   // a Scenario built in code is held to the loader's grid (scenario.h, kWholeStepTolerance)
   Scenario sc = LoadScenario(PaperScenarioPath());
