@@ -39,10 +39,14 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
   idx.body_sail = body_id[3];
 
   const JointSpec joints[8] = {
-      {kBalloonX, mjJNT_SLIDE, {1, 0, 0}, 0},   {kBalloonY, mjJNT_SLIDE, {0, 1, 0}, 0},
-      {kBalloonZ, mjJNT_SLIDE, {0, 0, 1}, 0},   {kAlpha, mjJNT_HINGE, {0, -1, 0}, 1},
-      {kBeta, mjJNT_HINGE, {-1, 0, 0}, 1},      {kLevelBeta, mjJNT_HINGE, {1, 0, 0}, 2},
-      {kLevelAlpha, mjJNT_HINGE, {0, 1, 0}, 2}, {kYaw, mjJNT_HINGE, {0, 0, 1}, 3},
+      {kBalloonX, mjJNT_SLIDE, {1, 0, 0}, 0},
+      {kBalloonY, mjJNT_SLIDE, {0, 1, 0}, 0},
+      {kBalloonZ, mjJNT_SLIDE, {0, 0, 1}, 0},
+      {mjcf_names::kAlpha, mjJNT_HINGE, {0, -1, 0}, 1},
+      {mjcf_names::kBeta, mjJNT_HINGE, {-1, 0, 0}, 1},
+      {kLevelBeta, mjJNT_HINGE, {1, 0, 0}, 2},
+      {kLevelAlpha, mjJNT_HINGE, {0, 1, 0}, 2},
+      {kYaw, mjJNT_HINGE, {0, 0, 1}, 3},
   };
   if (m->njnt != 8 || m->nq != 8 || m->nv != 8) {
     throw InputError(source, "joints",
@@ -81,8 +85,7 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
     idx.qpos[j] = m->jnt_qposadr[id];
     idx.dof[j] = m->jnt_dofadr[id];
   }
-  const int paper_joint[6] = {0, 1, 2, 3, 4, 7};
-  for (int i = 0; i < 6; ++i) idx.paper_dof[i] = idx.dof[paper_joint[i]];
+  for (int i = 0; i < 6; ++i) idx.paper_dof[i] = idx.dof[kJointOfPaper[i]];
 
   // the two level hinges must be tied to beta and alpha one-to-one
   int found = 0;
@@ -91,7 +94,15 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
     const int j1 = m->eq_obj1id[e], j2 = m->eq_obj2id[e];
     const mjtNum* c = m->eq_data + mjNEQDATA * e;
     const bool identity = c[0] == 0 && c[1] == 1 && c[2] == 0 && c[3] == 0 && c[4] == 0;
-    if (identity && ((j1 == 5 && j2 == 4) || (j1 == 6 && j2 == 3))) ++found;
+    if (identity && ((j1 == 5 && j2 == 4) || (j1 == 6 && j2 == 3))) {
+      if (!m->eq_active[e]) {
+        const char* name = mj_id2name(m, mjOBJ_EQUALITY, e);
+        throw InputError(source, std::string("equality ") + (name ? name : std::to_string(e)),
+                         "inactive: the sail's level hinge would not follow the tether",
+                         "active=\"true\"");
+      }
+      ++found;
+    }
   }
   if (found != 2) {
     throw InputError(source, "equality",
@@ -108,6 +119,11 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
     throw InputError(source, "size nuserdata", "no userdata slot for the simulation context",
                      "nuserdata >= 1");
   }
+  if (const char* flag = DroppedLoadsFlag(m->opt.disableflags)) {
+    throw InputError(source, std::string("option flag ") + flag,
+                     "disabled: the simulation would run without the loads or constraints it needs",
+                     std::string("<flag ") + flag + "=\"enable\"/> or no " + flag + " attribute");
+  }
   if (m->opt.gravity[0] != 0 || m->opt.gravity[1] != 0 || m->opt.gravity[2] != 0) {
     throw InputError(source, "option gravity", "world gravity must be off",
                      "0 0 0 (per-body gravity is applied by the callbacks)");
@@ -115,10 +131,32 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
   return idx;
 }
 
+const char* DroppedLoadsFlag(int disableflags) {
+  if (disableflags & mjDSBL_PASSIVE) return "passive";
+  if (disableflags & mjDSBL_EQUALITY) return "equality";
+  if (disableflags & mjDSBL_CONSTRAINT) return "constraint";
+  return nullptr;
+}
+
+void WriteJointState(const EngineIndex& idx, const State& s, mjtNum* qpos, mjtNum* qvel) {
+  for (int j = 0; j < 8; ++j) {
+    qpos[idx.qpos[j]] = s.q[kPaperOfJoint[j]];
+    qvel[idx.dof[j]] = s.qd[kPaperOfJoint[j]];
+  }
+}
+
+State ReadJointState(const EngineIndex& idx, const mjtNum* qpos, const mjtNum* qvel) {
+  State s;
+  for (int i = 0; i < 6; ++i) {
+    s.q[i] = qpos[idx.qpos[kJointOfPaper[i]]];
+    s.qd[i] = qvel[idx.dof[kJointOfPaper[i]]];
+  }
+  return s;
+}
+
 Mat86 PaperToEngineMap(const EngineIndex& idx) {
   Mat86 G = Mat86::Zero();
-  const int paper_of_joint[8] = {0, 1, 2, 3, 4, 4, 3, 5};  // x y z a b (b) (a) psi
-  for (int j = 0; j < 8; ++j) G(idx.dof[j], paper_of_joint[j]) = 1.0;
+  for (int j = 0; j < 8; ++j) G(idx.dof[j], kPaperOfJoint[j]) = 1.0;
   return G;
 }
 

@@ -16,7 +16,15 @@
 #include <Eigen/Dense>
 #include <string>
 
+#include "model/state.h"
+
 namespace stratosat {
+
+// the paper coordinate (index into State::q, kX..kPsi) each of the 8 joints carries, in the order
+// of the header comment: x y z alpha beta (beta) (alpha) psi
+inline constexpr int kPaperOfJoint[8] = {0, 1, 2, 3, 4, 4, 3, 5};
+// the joint that carries each paper coordinate (the level hinges only follow alpha and beta)
+inline constexpr int kJointOfPaper[6] = {0, 1, 2, 3, 4, 7};
 
 // indices of the model's parts, resolved and checked once after loading
 struct EngineIndex {
@@ -29,9 +37,28 @@ struct EngineIndex {
 };
 
 // Checks that m has exactly the joints, bodies, actuator and userdata slot this code expects
-// (names, types, axes, parent bodies, equality constraints); throws InputError naming `source` and
-// the offending element otherwise.
+// (names, types, axes, parent bodies, active equality constraints) and that no disable flag drops
+// the loads or the constraints (DroppedLoadsFlag); throws InputError naming `source` and the
+// offending element otherwise.
 EngineIndex ResolveModel(const mjModel* m, const std::string& source);
+
+// The disable flags under which MuJoCo 2.2.2 would silently run without what this code relies on:
+//   passive     mj_passive returns before calling mjcb_passive (engine_core_smooth.c), so the
+//               balloon's weight, buoyancy and drag and the tether's weight are never applied
+//   equality    the level hinges' joint equalities are dropped: the sail tilts with the tether
+//   constraint  the whole constraint solver is off: the same
+// (checked against the installed library: with each of the 13 flags set, mjcb_control still runs
+// at every stage, mjcb_passive only stops under passive; actuation only zeroes qfrc_actuator, and
+// the rudder's actuator has no force of its own). Returns the flag's MJCF name (<flag NAME=
+// "disable"/>), or nullptr when none of them is set.
+const char* DroppedLoadsFlag(int disableflags);
+
+// Per joint, never through dof-ordered vectors: joint j's position goes to qpos[idx.qpos[j]] and
+// its velocity to qvel[idx.dof[j]] (the two addresses differ once a ball or free joint comes
+// before it). The level hinges get beta and alpha so the constraints hold.
+void WriteJointState(const EngineIndex& idx, const State& s, mjtNum* qpos, mjtNum* qvel);
+// the paper state from qpos/qvel, by the joints that carry the paper's coordinates
+State ReadJointState(const EngineIndex& idx, const mjtNum* qpos, const mjtNum* qvel);
 
 using Mat86 = Eigen::Matrix<double, 8, 6>;
 // G: MuJoCo velocities from paper velocities, v8 = G v6 (in MuJoCo dof order)

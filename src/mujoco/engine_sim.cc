@@ -2,77 +2,60 @@
 
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <stdexcept>
 #include <vector>
 
 #include "io/input_error.h"
 #include "model/frames.h"
 #include "mujoco/mjcf_builder.h"
+#include "mujoco/mjcf_check.h"
+#include "mujoco/mujoco_messages.h"
 
 namespace stratosat {
 
 namespace {
 
-// compiles MJCF text held in memory through MuJoCo's virtual file system
-mjModel* LoadFromString(const std::string& xml, char* err, int err_size) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  const char* name = "stratosat_generated.xml";
-  mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size()));
-  const int file = mj_findFileVFS(&vfs, name);
-  std::memcpy(vfs.filedata[file], xml.data(), xml.size());
-  mjModel* m = mj_loadXML(name, &vfs, err, err_size);
-  mj_deleteVFS(&vfs);
-  return m;
+// whether mj_step reset the data itself (mj_checkPos, mj_checkVel, mj_checkAcc in
+// engine_forward.c: a warning, then mj_resetData, which also zeroes userdata)
+bool MujocoResetTheData(const mjData* d) {
+  return d->warning[mjWARN_BADQPOS].number > 0 || d->warning[mjWARN_BADQVEL].number > 0 ||
+         d->warning[mjWARN_BADQACC].number > 0;
 }
+
+std::logic_error Misuse(const std::string& what) { return std::logic_error("EngineSim: " + what); }
 
 }  // namespace
 
 EngineSim::EngineSim(const Params& p, double timestep, const std::string& mjcf_path) {
-  char err[1024] = "";
   const std::string source = mjcf_path.empty() ? "generated MJCF" : mjcf_path;
-  m_ = mjcf_path.empty() ? LoadFromString(BuildMjcf(p), err, sizeof err)
-                         : mj_loadXML(mjcf_path.c_str(), nullptr, err, sizeof err);
-  if (!m_) throw InputError(source, "", std::string("MuJoCo could not load the model: ") + err);
-  try {
-    ctx_.idx = ResolveModel(m_, source);
-  } catch (...) {
-    mj_deleteModel(m_);
-    throw;
-  }
+  m_ = mjcf_path.empty() ? LoadMjcfText(BuildMjcf(p), source) : LoadMjcfFile(mjcf_path);
+  ctx_.idx = ResolveModel(m_.get(), source);
+  if (!mjcf_path.empty()) CheckMjcfAgainstParams(m_.get(), p, source);
   if (!(timestep > 0) || !std::isfinite(timestep)) {
-    mj_deleteModel(m_);
     throw InputError(source, "timestep", "must be a positive finite number of seconds");
   }
   m_->opt.timestep = timestep;
-  d_ = mj_makeData(m_);
-  ctx_.model = m_;
+  d_.reset(mj_makeData(m_.get()));
   ctx_.params = p;
   G_ = PaperToEngineMap(ctx_.idx);
-  AttachContext(d_, &ctx_);
-  AcquireCallbacks();
+  saved_.resize(static_cast<size_t>(m_->nq + 2 * m_->nv + m_->na + m_->nu + 1));
+  RegisterContext(m_.get(), d_.get(), &ctx_);
 }
 
-EngineSim::~EngineSim() {
-  ReleaseCallbacks();
-  mj_deleteData(d_);
-  mj_deleteModel(m_);
-}
+EngineSim::~EngineSim() { UnregisterContext(d_.get()); }
 
 void EngineSim::SetState(const State& s, double t) {
-  const Eigen::Matrix<double, 8, 1> v8 = G_ * s.qd;
-  const Eigen::Matrix<double, 8, 1> q8 =
-      G_ * s.q;  // G also maps positions: the constraints are linear
-  for (int j = 0; j < 8; ++j) {
-    d_->qpos[ctx_.idx.qpos[j]] = q8[ctx_.idx.dof[j]];
-    d_->qvel[ctx_.idx.dof[j]] = v8[ctx_.idx.dof[j]];
-  }
+  WriteJointState(ctx_.idx, s, d_->qpos, d_->qvel);
   d_->time = t;
   t0_ = t;
   ctx_.steps = 0;
-  mj_forward(m_, d_);
+  ReattachContext(d_.get(), &ctx_);
+  ctx_.error = nullptr;
+  Forward();
 }
 
-State EngineSim::GetState() const { return ReadState(d_, ctx_); }
+State EngineSim::GetState() const { return ReadState(d_.get(), ctx_); }
 
 void EngineSim::SetPolicy(RudderPolicy* policy, int control_every) {
   ctx_.policy = policy;
@@ -84,60 +67,159 @@ void EngineSim::SetDelta(double delta) {
   d_->ctrl[ctx_.idx.actuator_rudder] = delta;
 }
 
-double EngineSim::Delta() const { return RudderDeflection(m_, d_, ctx_); }
+double EngineSim::Delta() const { return RudderDeflection(m_.get(), d_.get(), ctx_); }
 
 void EngineSim::Step() {
+  ThrowIfMisused();
+  SaveState();
+  ctx_.passive_calls = ctx_.control_calls = 0;
   // time as t0 + k dt (not a running sum), so the controller sees the same times as the analytic
   // run
   d_->time = t0_ + static_cast<double>(ctx_.steps) * m_->opt.timestep;
   ctx_.control_due = (ctx_.steps % ctx_.control_every) == 0;
-  mj_step(m_, d_);
+  const unsigned long warnings = MujocoWarningCount();
+  try {
+    mj_step(m_.get(), d_.get());  // throws only MujocoError (mujoco_messages.h)
+  } catch (...) {
+    ctx_.control_due = false;
+    RestoreState();
+    throw;
+  }
   ctx_.control_due = false;
+  if (MujocoWarningCount() != warnings) last_warning_ = LastMujocoWarning();
+  if (ctx_.error) {  // the policy or a load threw inside a callback
+    const std::exception_ptr e = ctx_.error;
+    ctx_.error = nullptr;
+    RestoreState();
+    std::rethrow_exception(e);
+  }
+  ThrowIfFaulted(true);
   ++ctx_.steps;
   d_->time = t0_ + static_cast<double>(ctx_.steps) * m_->opt.timestep;
 }
 
+void EngineSim::Forward() {
+  ThrowIfMisused();
+  ctx_.passive_calls = ctx_.control_calls = 0;
+  mj_forward(m_.get(), d_.get());
+  if (ctx_.error) {
+    const std::exception_ptr e = ctx_.error;
+    ctx_.error = nullptr;
+    std::rethrow_exception(e);
+  }
+  ThrowIfFaulted(false);
+}
+
+void EngineSim::ThrowIfMisused() const {
+  if (const char* flag = DroppedLoadsFlag(m_->opt.disableflags)) {
+    throw Misuse(std::string("the model's option flag ") + flag +
+                 " was disabled after loading: MuJoCo would run without the loads or "
+                 "constraints the simulation needs");
+  }
+  if (!CallbacksInstalled()) {
+    throw Misuse(
+        "MuJoCo's mjcb_passive or mjcb_control was replaced while the simulation lives: its "
+        "loads would not be applied");
+  }
+  if (ctx_.fault == ContextFault::kWrongModel) {
+    throw Misuse(
+        "its mjData was used with another mjModel (mj_forward or mj_step on the simulation's "
+        "data with a model that is not its own); SetState starts again");
+  }
+  if (FindContext(m_.get(), d_.get()) != &ctx_) {
+    throw Misuse(
+        "its mjData is detached from its context (mj_resetData zeroes userdata[0], which "
+        "holds the context's token); SetState sets a state and attaches it again");
+  }
+}
+
+void EngineSim::ThrowIfFaulted(bool stepped) {
+  std::string what;
+  if (ctx_.fault == ContextFault::kDetached && stepped && MujocoResetTheData(d_.get())) {
+    // MuJoCo reset a bad state inside mj_step: a divergence, reported by its warnings, not misuse
+    ReattachContext(d_.get(), &ctx_);
+    return;
+  }
+  if (ctx_.fault == ContextFault::kDetached) {
+    what = "its mjData was detached from its context during the step (userdata[0] overwritten)";
+  } else if (ctx_.fault == ContextFault::kWrongModel) {
+    what = "its mjData was used with another mjModel during the step";
+  } else if (ctx_.passive_calls == 0 || ctx_.control_calls == 0) {
+    what = std::string("MuJoCo's ") + (ctx_.passive_calls == 0 ? "mjcb_passive" : "mjcb_control") +
+           " did not run for the simulation: its loads were not applied";
+  } else {
+    return;
+  }
+  if (stepped) RestoreState();
+  throw Misuse(what);
+}
+
+void EngineSim::SaveState() {
+  const mjModel* m = m_.get();
+  const mjData* d = d_.get();
+  mjtNum* p = saved_.data();
+  mju_copy(p, d->qpos, m->nq);
+  mju_copy(p += m->nq, d->qvel, m->nv);
+  mju_copy(p += m->nv, d->act, m->na);
+  mju_copy(p += m->na, d->ctrl, m->nu);
+  mju_copy(p += m->nu, d->qacc_warmstart, m->nv);
+  p[m->nv] = d->time;
+}
+
+void EngineSim::RestoreState() {
+  const mjModel* m = m_.get();
+  mjData* d = d_.get();
+  const mjtNum* p = saved_.data();
+  mju_copy(d->qpos, p, m->nq);
+  mju_copy(d->qvel, p += m->nq, m->nv);
+  mju_copy(d->act, p += m->nv, m->na);
+  mju_copy(d->ctrl, p += m->na, m->nu);
+  mju_copy(d->qacc_warmstart, p += m->nu, m->nv);
+  d->time = p[m->nv];
+  d->pstack = 0;  // an mju_error unwound mj_step past its mjFREESTACKs; nothing else is in use
+}
+
 Mat6 EngineSim::MassMatrix() {
-  mj_forward(m_, d_);
+  Forward();
   Eigen::Matrix<double, 8, 8, Eigen::RowMajor> M8;
-  mj_fullM(m_, M8.data(), d_->qM);
+  mj_fullM(m_.get(), M8.data(), d_->qM);
   return G_.transpose() * M8 * G_;
 }
 
 Vec6 EngineSim::Bias() {
-  mj_forward(m_, d_);
+  Forward();
   std::vector<mjtNum> grav(m_->nv, 0.0);
-  ApplyGravityBuoyancy(m_, d_, ctx_, grav.data());
+  ApplyGravityBuoyancy(m_.get(), d_.get(), ctx_, grav.data());
   Eigen::Matrix<double, 8, 1> n8;
   for (int i = 0; i < 8; ++i) n8[i] = d_->qfrc_bias[i] - grav[i];
   return G_.transpose() * n8;
 }
 
 Vec6 EngineSim::GeneralizedForce() {
-  mj_forward(m_, d_);
+  Forward();
   std::vector<mjtNum> f(m_->nv, 0.0);
-  ApplyBodyAero(m_, d_, ctx_, f.data());
-  ApplyRudderLoad(m_, d_, ctx_, Delta(), f.data());
+  ApplyBodyAero(m_.get(), d_.get(), ctx_, f.data());
+  ApplyRudderLoad(m_.get(), d_.get(), ctx_, Delta(), f.data());
   return G_.transpose() * Eigen::Map<const Eigen::Matrix<double, 8, 1>>(f.data());
 }
 
 Vec6 EngineSim::Acceleration() {
-  mj_forward(m_, d_);
+  Forward();
   Vec6 a;
   for (int i = 0; i < 6; ++i) a[i] = d_->qacc[ctx_.idx.paper_dof[i]];
   return a;
 }
 
 double EngineSim::KineticEnergy() {
-  mj_forward(m_, d_);
+  Forward();
   Eigen::Matrix<double, 8, 8, Eigen::RowMajor> M8;
-  mj_fullM(m_, M8.data(), d_->qM);
+  mj_fullM(m_.get(), M8.data(), d_->qM);
   const Eigen::Map<const Eigen::Matrix<double, 8, 1>> v(d_->qvel);
   return 0.5 * v.dot(M8 * v);
 }
 
 double EngineSim::PotentialEnergy() {
-  mj_forward(m_, d_);
+  Forward();
   const Params& p = ctx_.params;
   // paper frame, z down: V = -sum m_i g_i z_i + B z_B at the centres of mass
   auto z_P = [&](int body) {
@@ -154,8 +236,8 @@ double EngineSim::PotentialEnergy() {
 }
 
 AeroLoads EngineSim::Aero() {
-  mj_forward(m_, d_);
-  const EngineKinematics k = ReadKinematics(m_, d_, ctx_);
+  Forward();
+  const EngineKinematics k = ReadKinematics(m_.get(), d_.get(), ctx_);
   return ComputeAero(ctx_.params, k.v_B_P, k.v_S_P, k.psi, Delta());
 }
 

@@ -4,6 +4,13 @@
 // All inputs and outputs are in the paper's coordinates (state.h); the map to MuJoCo's 8
 // coordinates is engine_model.h's. Several EngineSim objects can live and step at once, in
 // different threads.
+//
+// Misuse is an error, never a run without loads (force_callbacks.h): Step() throws
+// std::logic_error when the data was detached from its context (mj_resetData or an overwritten
+// userdata[0]; SetState attaches it again), was stepped with another model, when a disable flag
+// that drops the loads was set after loading, or when MuJoCo's callbacks were replaced. MuJoCo's
+// own reset of a bad state (mj_checkPos/Vel/Acc inside mj_step, with a warning in d->warning) is
+// not misuse: the context is attached again and the warnings are left for the caller to report.
 #ifndef STRATOSAT_MUJOCO_ENGINE_SIM_H_
 #define STRATOSAT_MUJOCO_ENGINE_SIM_H_
 
@@ -11,6 +18,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "control/rudder_policy.h"
 #include "model/aero.h"
@@ -18,19 +26,22 @@
 #include "model/state.h"
 #include "mujoco/engine_model.h"
 #include "mujoco/force_callbacks.h"
+#include "mujoco/mjcf_load.h"
 
 namespace stratosat {
 
 class EngineSim {
  public:
   // Builds the MJCF from p, or loads the MJCF file mjcf_path when it is not empty (then checks that
-  // it has the expected structure). timestep [s] overrides the model's. Throws InputError.
+  // it has the expected structure, ResolveModel, and the parameters' physics, mjcf_check.h).
+  // timestep [s] overrides the model's. Throws InputError.
   EngineSim(const Params& p, double timestep, const std::string& mjcf_path = "");
   ~EngineSim();
   EngineSim(const EngineSim&) = delete;
   EngineSim& operator=(const EngineSim&) = delete;
 
-  // state in paper coordinates; the level hinges are set to (beta, alpha) so the constraints hold
+  // state in paper coordinates; the level hinges are set to (beta, alpha) so the constraints hold.
+  // Also attaches the data to its context again (after an mj_resetData) and clears its faults.
   void SetState(const State& s, double t = 0.0);
   State GetState() const;
   double time() const { return d_->time; }
@@ -41,8 +52,13 @@ class EngineSim {
   // the deflection applied now [rad] (ctrl clamped to the actuator range)
   double Delta() const;
 
-  // one mj_step (RK4 by default) with the loads and the rudder policy
+  // One mj_step (RK4 by default) with the loads and the rudder policy. Whatever the policy (or a
+  // load, or MuJoCo's mju_error: MujocoError) throws reaches the caller with its type, after
+  // mj_step, and the simulation is left as it was before the step (state, ctrl, time): it can be
+  // stepped again or destroyed. std::logic_error on misuse (header comment).
   void Step();
+  // the text of the last MuJoCo warning raised while this simulation stepped ("" if none)
+  const std::string& last_warning() const { return last_warning_; }
 
   // analysis at the current state in paper coordinates (each runs mj_forward first)
   Mat6 MassMatrix();         // H = G^T M8 G from mj_fullM
@@ -54,17 +70,26 @@ class EngineSim {
   AeroLoads Aero();          // aerodynamic loads at the current state and Delta()
   double ConstraintViolation() const;  // max |level hinge - tether angle| [rad]
 
-  const mjModel* model() const { return m_; }
-  mjData* data() { return d_; }
+  const mjModel* model() const { return m_.get(); }
+  mjData* data() { return d_.get(); }
   const Params& params() const { return ctx_.params; }
   const EngineIndex& index() const { return ctx_.idx; }
 
  private:
-  mjModel* m_ = nullptr;
-  mjData* d_ = nullptr;
+  void Forward();                     // mj_forward, then the checks of Step
+  void ThrowIfMisused() const;        // before MuJoCo runs: flags, callbacks, a pending fault
+  void ThrowIfFaulted(bool stepped);  // after MuJoCo ran: faults, callbacks that did not run
+  void SaveState();                   // the state before a step ...
+  void RestoreState();                // ... put back when the step throws
+
+  CallbackLease lease_;  // first: MuJoCo's callbacks and message handlers outlive m_ and d_
+  ModelPtr m_;
+  DataPtr d_;
   EngineContext ctx_;
   Mat86 G_;
-  double t0_ = 0;  // time of the last SetState [s]
+  double t0_ = 0;              // time of the last SetState [s]
+  std::vector<mjtNum> saved_;  // SaveState's copy: qpos, qvel, act, ctrl, qacc_warmstart, time
+  std::string last_warning_;
 };
 
 }  // namespace stratosat

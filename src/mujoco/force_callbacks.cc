@@ -1,35 +1,117 @@
 #include "mujoco/force_callbacks.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
+#include <vector>
 
 #include "model/frames.h"
+#include "mujoco/mujoco_messages.h"
 
 namespace stratosat {
 
 namespace {
 
-static_assert(sizeof(EngineContext*) <= sizeof(mjtNum), "context pointer must fit a userdata slot");
+static_assert(sizeof(EngineContext*) <= sizeof(mjtNum), "the token must fit a userdata slot");
+
+// a live simulation's data, the model it is stepped with and its context
+struct Registration {
+  const mjData* data = nullptr;
+  const mjModel* model = nullptr;
+  EngineContext* ctx = nullptr;
+};
+
+// Forced globals: MuJoCo's callbacks are process-wide function pointers with no context argument,
+// so the registry of live contexts, the count of simulations that need the callbacks and the
+// callbacks ours replaced (called on for data that are not ours, restored at the last release)
+// must be process-wide too. The mutex is taken for a few nanoseconds per callback (a scan of the
+// live simulations); the callbacks run 8 times per RK4 step.
+std::mutex g_mutex;  // guards g_registry, g_users and the installation itself
+std::vector<Registration> g_registry;
+int g_users = 0;
+std::atomic<mjfGeneric> g_previous_passive{nullptr};
+std::atomic<mjfGeneric> g_previous_control{nullptr};
+
+// the token is the context's address, in the slot's bits (never read back as a pointer: it is
+// only compared with the address of the registered context)
+bool HasToken(const mjData* d, const EngineContext* ctx) {
+  return std::memcmp(&d->userdata[0], &ctx, sizeof ctx) == 0;
+}
+
+void WriteToken(mjData* d, const EngineContext* ctx) {
+  d->userdata[0] = 0;
+  std::memcpy(&d->userdata[0], &ctx, sizeof ctx);
+}
+
+enum class Match { kForeign, kOurs, kFault };
+
+// Finds d among the registered data by its address alone; only a registered d stepped with its
+// own model (which has a userdata slot) is read, for its token. A fault is recorded in the context.
+Match Lookup(const mjModel* m, const mjData* d, EngineContext** out) {
+  Registration r;
+  {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    for (const Registration& e : g_registry) {
+      if (e.data == d) {
+        r = e;
+        break;
+      }
+    }
+  }
+  if (!r.ctx) return Match::kForeign;
+  *out = r.ctx;
+  ContextFault fault = ContextFault::kNone;
+  if (m != r.model) {
+    fault = ContextFault::kWrongModel;
+  } else if (!HasToken(d, r.ctx)) {
+    fault = ContextFault::kDetached;
+  } else {
+    return Match::kOurs;
+  }
+  if (r.ctx->fault == ContextFault::kNone) r.ctx->fault = fault;
+  return Match::kFault;
+}
 
 void PassiveCallback(const mjModel* m, mjData* d) {
-  EngineContext* ctx = FindContext(m, d);
-  if (!ctx) return;
-  ApplyBalloonTetherLoads(m, d, *ctx, kAllLoads, d->qfrc_passive);
+  EngineContext* ctx = nullptr;
+  const Match match = Lookup(m, d, &ctx);
+  if (match == Match::kForeign) {
+    if (mjfGeneric previous = g_previous_passive.load(std::memory_order_acquire)) previous(m, d);
+    return;
+  }
+  if (match != Match::kOurs) return;
+  ++ctx->passive_calls;
+  if (ctx->error) return;  // the step failed at an earlier stage: it will be undone
+  try {
+    ApplyBalloonTetherLoads(m, d, *ctx, kAllLoads, d->qfrc_passive);
+  } catch (...) {
+    ctx->error = std::current_exception();
+  }
 }
 
 void ControlCallback(const mjModel* m, mjData* d) {
-  EngineContext* ctx = FindContext(m, d);
-  if (!ctx) return;
-  if (ctx->control_due && ctx->policy) {
-    d->ctrl[ctx->idx.actuator_rudder] = ctx->policy->Update(d->time, ReadState(d, *ctx));
+  EngineContext* ctx = nullptr;
+  const Match match = Lookup(m, d, &ctx);
+  if (match == Match::kForeign) {
+    if (mjfGeneric previous = g_previous_control.load(std::memory_order_acquire)) previous(m, d);
+    return;
   }
+  if (match != Match::kOurs) return;
+  ++ctx->control_calls;
+  const bool due = ctx->control_due;
   ctx->control_due = false;
-  ApplySailLoads(m, d, *ctx, kAllLoads, RudderDeflection(m, d, *ctx), d->qfrc_passive);
+  if (ctx->error) return;  // keep ctrl, skip the policy and the loads: the step will be undone
+  try {
+    if (due && ctx->policy) {
+      d->ctrl[ctx->idx.actuator_rudder] = ctx->policy->Update(d->time, ReadState(d, *ctx));
+    }
+    ApplySailLoads(m, d, *ctx, kAllLoads, RudderDeflection(m, d, *ctx), d->qfrc_passive);
+  } catch (...) {
+    ctx->error = std::current_exception();
+  }
 }
-
-std::mutex g_callback_mutex;  // guards g_callback_users and the installation itself
-int g_callback_users = 0;
 
 }  // namespace
 
@@ -136,40 +218,76 @@ void ApplyRudderLoad(const mjModel* m, mjData* d, const EngineContext& ctx, doub
 }
 
 State ReadState(const mjData* d, const EngineContext& ctx) {
-  State s;
-  const int joint_of_paper[6] = {0, 1, 2, 3, 4, 7};
-  for (int i = 0; i < 6; ++i) {
-    s.q[i] = d->qpos[ctx.idx.qpos[joint_of_paper[i]]];
-    s.qd[i] = d->qvel[ctx.idx.dof[joint_of_paper[i]]];
-  }
-  return s;
+  return ReadJointState(ctx.idx, d->qpos, d->qvel);
 }
 
-void AttachContext(mjData* d, EngineContext* ctx) {
-  std::memcpy(&d->userdata[0], &ctx, sizeof ctx);
+void RegisterContext(const mjModel* m, mjData* d, EngineContext* ctx) {
+  if (m->nuserdata < 1) throw std::logic_error("RegisterContext: the model has no userdata slot");
+  std::lock_guard<std::mutex> lock(g_mutex);
+  WriteToken(d, ctx);
+  ctx->fault = ContextFault::kNone;
+  for (Registration& e : g_registry) {
+    if (e.data == d) {
+      e = {d, m, ctx};
+      return;
+    }
+  }
+  g_registry.push_back({d, m, ctx});
+}
+
+void ReattachContext(mjData* d, EngineContext* ctx) {
+  WriteToken(d, ctx);
+  ctx->fault = ContextFault::kNone;
+}
+
+void UnregisterContext(const mjData* d) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  for (size_t i = 0; i < g_registry.size(); ++i) {
+    if (g_registry[i].data == d) {
+      g_registry.erase(g_registry.begin() + static_cast<long>(i));
+      return;
+    }
+  }
 }
 
 EngineContext* FindContext(const mjModel* m, const mjData* d) {
-  if (m->nuserdata < 1) return nullptr;
-  EngineContext* ctx;
-  std::memcpy(&ctx, &d->userdata[0], sizeof ctx);
-  return (ctx && ctx->model == m) ? ctx : nullptr;
+  Registration r;
+  {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    for (const Registration& e : g_registry) {
+      if (e.data == d) r = e;
+    }
+  }
+  return (r.ctx && r.model == m && HasToken(d, r.ctx)) ? r.ctx : nullptr;
 }
 
 void AcquireCallbacks() {
-  std::lock_guard<std::mutex> lock(g_callback_mutex);
-  if (g_callback_users++ == 0) {
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (g_users++ == 0) {
+    // what was installed before us (never ourselves: that would call us again for foreign data)
+    g_previous_passive.store(mjcb_passive == PassiveCallback ? nullptr : mjcb_passive,
+                             std::memory_order_release);
+    g_previous_control.store(mjcb_control == ControlCallback ? nullptr : mjcb_control,
+                             std::memory_order_release);
+    InstallMujocoMessageHandlers();
     mjcb_passive = PassiveCallback;
     mjcb_control = ControlCallback;
   }
 }
 
 void ReleaseCallbacks() {
-  std::lock_guard<std::mutex> lock(g_callback_mutex);
-  if (--g_callback_users == 0) {
-    mjcb_passive = nullptr;
-    mjcb_control = nullptr;
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (--g_users == 0) {
+    if (mjcb_passive == PassiveCallback) mjcb_passive = g_previous_passive.load();
+    if (mjcb_control == ControlCallback) mjcb_control = g_previous_control.load();
+    g_previous_passive.store(nullptr, std::memory_order_release);
+    g_previous_control.store(nullptr, std::memory_order_release);
+    RestoreMujocoMessageHandlers();
   }
+}
+
+bool CallbacksInstalled() {
+  return mjcb_passive == PassiveCallback && mjcb_control == ControlCallback;
 }
 
 }  // namespace stratosat

@@ -2,12 +2,18 @@
 //
 // MuJoCo 2.2.2 calls, at every RK4 stage, mjcb_passive (inside mj_fwdVelocity) and then
 // mjcb_control (before mj_fwdActuation). Both are process-wide function pointers without a context
-// argument, so each mjData carries a pointer to its own EngineContext in d->userdata[0] (the MJCF
-// reserves the slot): several simulations run side by side, in threads, without any registry.
+// argument. Each simulation registers its mjData with its EngineContext (RegisterContext); the
+// callbacks look the data up in that registry by address, before touching anything, and accept it
+// only if it is stepped with the model it was registered with and its userdata[0] still carries
+// the context's token (mj_resetData zeroes it). So:
+//   - a data that is not registered (another model's, or a plain mjData of ours) gets none of our
+//     loads, whatever its userdata holds; it goes to the callback installed before ours, if any;
+//   - a registered data stepped with another model, or whose token is gone (detached), gets no
+//     loads either, and the context records the fault: EngineSim::Step reports it as an error.
+// Several simulations run side by side, in threads.
 //
 //   mjcb_passive -> ApplyBalloonTetherLoads: the balloon's weight m_B g_B, buoyancy and drag, and
-//   the
-//                   tether's weight m_T g_T (world gravity is off), into qfrc_passive.
+//                   the tether's weight m_T g_T (world gravity is off), into qfrc_passive.
 //   mjcb_control -> on the first stage of a control period, the context's RudderPolicy sets ctrl
 //                   (held over the stages); then ApplySailLoads adds the sail body's loads: its
 //                   weight m_S g_S, the sail side force and the rudder force of that ctrl.
@@ -16,10 +22,16 @@
 // the control callback: every stage then sees the same, current delta. The loads go in as two
 // wrenches per stage (one mj_applyFT each): balloon and tether on the tether body at r_B, the
 // sail's on the sail body at O_S.
+//
+// No exception leaves a callback (it would unwind through MuJoCo's C frames): whatever the policy
+// or a load throws is caught there and kept in the context (EngineContext::error); the rest of the
+// step keeps ctrl and skips the policy, and EngineSim::Step rethrows it after mj_step.
 #ifndef STRATOSAT_MUJOCO_FORCE_CALLBACKS_H_
 #define STRATOSAT_MUJOCO_FORCE_CALLBACKS_H_
 
 #include <mujoco/mujoco.h>
+
+#include <exception>
 
 #include "control/rudder_policy.h"
 #include "model/aero.h"
@@ -29,15 +41,26 @@
 
 namespace stratosat {
 
+// what went wrong with a registered data, seen by a callback
+enum class ContextFault {
+  kNone,
+  kDetached,    // userdata[0] no longer holds the token (mj_resetData, or overwritten)
+  kWrongModel,  // stepped with a model other than the one it was registered with
+};
+
 // everything a callback needs to find and do for one simulation
 struct EngineContext {
-  const mjModel* model = nullptr;  // the model this context belongs to (checked by the callbacks)
   Params params;
   EngineIndex idx;
   RudderPolicy* policy = nullptr;  // not owned; null: ctrl is left as the caller set it
   bool control_due = false;        // set by the stepper when a new control period starts
   int control_every = 1;           // control period in steps
   long steps = 0;                  // steps taken, counts control periods
+  // what the callbacks saw, read and reset by the stepper (only the thread stepping the data
+  // writes them)
+  int passive_calls = 0, control_calls = 0;  // callbacks that applied this context's loads
+  ContextFault fault = ContextFault::kNone;  // first fault since the last reset
+  std::exception_ptr error;                  // thrown inside a callback, not yet rethrown
 };
 
 // how the air meets the balloon and the sail, read from MuJoCo's kinematics (needs
@@ -77,14 +100,33 @@ void ApplyRudderLoad(const mjModel* m, mjData* d, const EngineContext& ctx, doub
 // paper-frame state of the simulation (qpos/qvel of the paper's joints)
 State ReadState(const mjData* d, const EngineContext& ctx);
 
-// attach ctx to d (after mj_makeData and after every mj_resetData) / find it again
-void AttachContext(mjData* d, EngineContext* ctx);
+// Registers d, to be stepped with m, as ctx's data and writes ctx's token into d->userdata[0]
+// (m must have nuserdata >= 1: ResolveModel checks it). A data already registered is re-bound.
+void RegisterContext(const mjModel* m, mjData* d, EngineContext* ctx);
+// writes the token again (after MuJoCo's own mj_resetData on a bad state) and clears the fault
+void ReattachContext(mjData* d, EngineContext* ctx);
+void UnregisterContext(const mjData* d);
+// the context of (m, d) if d is registered with m and still carries its token, else null; reads
+// nothing through d unless d is registered with m
 EngineContext* FindContext(const mjModel* m, const mjData* d);
 
-// install the callbacks while at least one simulation lives (reference counted, thread-safe);
-// the last Release resets MuJoCo's callbacks to null
+// Installs the callbacks and MuJoCo's message handlers (mujoco_messages.h) while at least one
+// simulation lives (reference counted, thread-safe). The first Acquire saves the callbacks and
+// handlers it replaces; the last Release restores them, each only if ours is still installed (one
+// installed by someone else since is left alone).
 void AcquireCallbacks();
 void ReleaseCallbacks();
+// whether mjcb_passive and mjcb_control are ours
+bool CallbacksInstalled();
+
+// holds AcquireCallbacks for its lifetime
+class CallbackLease {
+ public:
+  CallbackLease() { AcquireCallbacks(); }
+  ~CallbackLease() { ReleaseCallbacks(); }
+  CallbackLease(const CallbackLease&) = delete;
+  CallbackLease& operator=(const CallbackLease&) = delete;
+};
 
 }  // namespace stratosat
 

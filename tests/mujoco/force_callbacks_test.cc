@@ -187,13 +187,13 @@ TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
   mj_forward(m, plain);
   double stray = 0.0;
   for (int i = 0; i < m->nv; ++i) stray = std::max(stray, std::fabs(plain->qfrc_passive[i]));
-  // a data of this model carrying another simulation's context: the context's model check refuses
-  EngineSim other(TableParams(), kDt);
+  // a data of this model carrying a copy of the simulation's own userdata (its token): the
+  // registry knows data by address, so the copy is still not ours
   mjData* foreign = mj_makeData(m);
   std::memcpy(foreign->qpos, sim.data()->qpos, m->nq * sizeof(mjtNum));
   std::memcpy(foreign->qvel, sim.data()->qvel, m->nv * sizeof(mjtNum));
-  AttachContext(foreign, FindContext(other.model(), other.data()));
-  ASSERT_NE(FindContext(other.model(), other.data()), nullptr);
+  foreign->userdata[0] = sim.data()->userdata[0];
+  ASSERT_NE(FindContext(m, sim.data()), nullptr);
   EXPECT_EQ(FindContext(m, foreign), nullptr);
   mj_forward(m, foreign);
   double stray_foreign = 0.0;
@@ -201,7 +201,7 @@ TEST(ForceCallbacksTest, NoLoadsWithoutContext) {
     stray_foreign = std::max(stray_foreign, std::fabs(foreign->qfrc_passive[i]));
   }
   std::cout << "max |qfrc_passive|: own context " << own << ", no context " << stray
-            << ", another model's context " << stray_foreign << "\n";
+            << ", the simulation's token copied " << stray_foreign << "\n";
   EXPECT_GT(own, 1.0);  // weights of order 1e3 N: the comparison is not vacuous
   EXPECT_EQ(stray, 0.0);
   EXPECT_EQ(stray_foreign, 0.0);
