@@ -20,6 +20,9 @@ stratosat_test(analytic/lagrange_model_test stratosat_analytic)
 stratosat_test(mujoco/mjcf_builder_test stratosat_mujoco)
 stratosat_test(mujoco/engine_model_test stratosat_mujoco)
 stratosat_test(mujoco/force_callbacks_test stratosat_mujoco)
+stratosat_test(mujoco/engine_sim_test stratosat_mujoco)
+stratosat_test(mujoco/mujoco_messages_test stratosat_mujoco)
+stratosat_test(mujoco/mjcf_check_test stratosat_mujoco)
 stratosat_test(validation/engine_vs_analytic_test stratosat_validation)
 
 # hierarchical controller, one test file per level

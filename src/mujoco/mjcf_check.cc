@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "io/input_error.h"
 #include "mujoco/engine_model.h"
@@ -13,9 +14,16 @@ namespace stratosat {
 
 namespace {
 
+// the shortest text that reads back as the same double (so a user can paste it into the MJCF),
+// with every digit of the integer part (4400, not 4.4e+03)
 std::string F(double x) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
+  const int integer_digits =
+      std::fabs(x) >= 1 ? static_cast<int>(std::floor(std::log10(std::fabs(x)))) + 1 : 1;
+  for (int digits = std::min(integer_digits, 17); digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
   return buf;
 }
 

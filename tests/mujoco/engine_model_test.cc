@@ -137,6 +137,23 @@ TEST(EngineModelTest, RejectsModelsThatDifferFromTheExpectedStructure) {
        "equality"},
       {"no nuserdata", ReplaceOnce(good, "  <size nuserdata=\"1\"/>\n", ""), "size nuserdata"},
       {"no rudder actuator", RemoveBlock(good, "  <actuator>", "</actuator>\n"), "actuator rudder"},
+      // disable flags that would drop the loads or the constraints (engine_model.h)
+      {"passive forces disabled (no mjcb_passive)",
+       ReplaceOnce(good, "<flag contact=\"disable\"",
+                   "<flag passive=\"disable\" contact=\"disable\""),
+       "option flag passive"},
+      {"equality constraints disabled",
+       ReplaceOnce(good, "<flag contact=\"disable\"",
+                   "<flag equality=\"disable\" contact=\"disable\""),
+       "option flag equality"},
+      {"constraint solver disabled",
+       ReplaceOnce(good, "<flag contact=\"disable\"",
+                   "<flag constraint=\"disable\" contact=\"disable\""),
+       "option flag constraint"},
+      {"level constraint inactive",
+       ReplaceOnce(good, "<joint name=\"level_alpha\"",
+                   "<joint name=\"level_alpha\" active=\"false\""),
+       "equality level_alpha"},
   };
   for (const BadModel& c : cases) {
     SCOPED_TRACE(c.name);
@@ -228,6 +245,70 @@ TEST(EngineModelTest, PaperToEngineMapStructure) {
   EXPECT_EQ(G(5, kBeta), 1.0);
   EXPECT_EQ(G(6, kAlpha), 1.0);
   EXPECT_EQ(G(7, kPsi), 1.0);
+}
+
+TEST(EngineModelTest, DroppedLoadsFlagNamesEachFlagThatDropsLoads) {
+  EXPECT_EQ(DroppedLoadsFlag(0), nullptr);
+  EXPECT_STREQ(DroppedLoadsFlag(mjDSBL_PASSIVE), "passive");
+  EXPECT_STREQ(DroppedLoadsFlag(mjDSBL_EQUALITY), "equality");
+  EXPECT_STREQ(DroppedLoadsFlag(mjDSBL_CONSTRAINT), "constraint");
+  // flags that leave the callbacks and constraints alone (checked against the 2.2.2 library:
+  // mjcb_control runs under actuation too), among them the generated model's own
+  for (int flag : {mjDSBL_CONTACT, mjDSBL_GRAVITY, mjDSBL_ACTUATION, mjDSBL_CLAMPCTRL,
+                   mjDSBL_WARMSTART, mjDSBL_SENSOR}) {
+    EXPECT_EQ(DroppedLoadsFlag(flag), nullptr) << flag;
+  }
+}
+
+// An index as a model with a ball joint (4 qpos, 3 dofs) before our 8 joints would give: every
+// joint's qpos address is its dof address + 1, so writing a position at a dof address (or reading
+// one there) lands on another joint's slot
+EngineIndex ShiftedIndex() {
+  EngineIndex idx;
+  for (int j = 0; j < 8; ++j) {
+    idx.qpos[j] = 4 + j;
+    idx.dof[j] = 3 + j;
+  }
+  for (int i = 0; i < 6; ++i) idx.paper_dof[i] = idx.dof[kJointOfPaper[i]];
+  return idx;
+}
+
+TEST(EngineModelTest, JointStateIsWrittenAtQposAndDofAddressesSeparately) {
+  const EngineIndex idx = ShiftedIndex();
+  State s;
+  s.q << 1, 2, 3, 4, 5, 6;  // x y z alpha beta psi: distinct values
+  s.qd << 10, 20, 30, 40, 50, 60;
+  constexpr double kUntouched = -999.0;
+  std::vector<mjtNum> qpos(12, kUntouched), qvel(11, kUntouched);
+  WriteJointState(idx, s, qpos.data(), qvel.data());
+  // joint order: x y z alpha beta level_beta level_alpha psi
+  const std::vector<double> want_qpos = {kUntouched, kUntouched, kUntouched, kUntouched, 1, 2,
+                                         3,          4,          5,          5,          4, 6};
+  const std::vector<double> want_qvel = {kUntouched, kUntouched, kUntouched, 10, 20, 30,
+                                         40,         50,         50,         40, 60};
+  EXPECT_EQ(qpos, want_qpos);
+  EXPECT_EQ(qvel, want_qvel);
+  const State back = ReadJointState(idx, qpos.data(), qvel.data());
+  EXPECT_EQ(back.q, s.q);
+  EXPECT_EQ(back.qd, s.qd);
+}
+
+TEST(EngineModelTest, JointStateMatchesEngineSimOnTheRealModel) {
+  // on the generated model (qpos and dof addresses equal) WriteJointState is what SetState does
+  EngineSim sim(TableParams(), 0.1);
+  State s;
+  s.q << 3, 1000, -35000, 0.02, -0.01, 0.3;
+  s.qd << 30, 1, -2, 0.001, 0.002, 0.01;
+  sim.SetState(s);
+  std::vector<mjtNum> qpos(8), qvel(8);
+  WriteJointState(sim.index(), s, qpos.data(), qvel.data());
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(sim.data()->qpos[i], qpos[i]) << i;
+    EXPECT_EQ(sim.data()->qvel[i], qvel[i]) << i;
+  }
+  const State back = sim.GetState();
+  EXPECT_EQ(back.q, s.q);
+  EXPECT_EQ(back.qd, s.qd);
 }
 
 }  // namespace

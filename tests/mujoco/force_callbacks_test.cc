@@ -1,11 +1,14 @@
 // Tests of the MuJoCo callbacks and their per-simulation context (src/force_callbacks.cc), through
 // EngineSim.
 //
-// mjcb_passive and mjcb_control are process-wide globals; each mjData finds its own EngineContext
-// in userdata[0]. So: simulations with different parameters must not see each other's (interleaved
-// in one thread, or concurrently in two), the callbacks must be reset when the last simulation
-// goes, a data without a context must get no loads, and the rudder policy must be called exactly
-// once per control period with the state at the start of the step.
+// mjcb_passive and mjcb_control are process-wide globals; each mjData is found in the registry of
+// live contexts by its address and checked against its model and token. So: simulations with
+// different parameters must not see each other's (interleaved in one thread, or concurrently in
+// two), the callbacks must be put back when the last simulation goes (the ones found before the
+// first, not null), a data without a context must get no loads, another model stepped while a
+// simulation lives must neither crash nor get our loads whatever its userdata[0] holds (and still
+// get the callbacks installed before ours), and the rudder policy must be called exactly once per
+// control period with the state at the start of the step.
 #include "mujoco/force_callbacks.h"
 
 #include <gtest/gtest.h>
@@ -15,6 +18,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -26,6 +30,7 @@
 #include "model/params.h"
 #include "model/state.h"
 #include "mujoco/engine_sim.h"
+#include "mujoco/mjcf_load.h"
 
 namespace stratosat {
 namespace {
@@ -318,6 +323,101 @@ TEST(ForceCallbacksTest, ConstantPolicyEqualsSetDelta) {
     out.push_back(Take(sim));
   }
   EXPECT_EQ(CountDifferences(out, ref), 0);
+}
+
+// a small foreign model with `nuserdata` slots: a hinge with a spring, so MuJoCo's own passive
+// force is known (-k q); nothing of ours
+ModelPtr ForeignModel(int nuserdata) {
+  const std::string xml =
+      "<mujoco><size nuserdata=\"" + std::to_string(nuserdata) +
+      "\"/><worldbody><body><joint name=\"j\" type=\"hinge\" stiffness=\"2\"/>"
+      "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/></body></worldbody>"
+      "<actuator><general joint=\"j\" ctrllimited=\"true\" ctrlrange=\"-1 1\"/></actuator>"
+      "</mujoco>";
+  return LoadMjcfText(xml, "foreign model");
+}
+
+TEST(ForceCallbacksTest, ForeignModelsWithAnyUserdataGetNoLoads) {
+  EngineSim sim(TableParams(), kDt);
+  sim.SetState(Start());
+  // what userdata[0] of a foreign data may hold: nothing, our own live token (copied), a pointer to
+  // freed memory, all bits set, NaN, a small integer
+  double token;
+  std::memcpy(&token, &sim.data()->userdata[0], sizeof token);
+  EngineContext* freed = new EngineContext;
+  const std::uintptr_t dangling = reinterpret_cast<std::uintptr_t>(freed);  // kept as a number
+  delete freed;
+  std::vector<double> values = {0.0, token, -1.0, std::nan(""), 3.0};
+  double bits;
+  std::memcpy(&bits, &dangling, sizeof bits);
+  values.push_back(bits);
+  const unsigned long long all_ones = ~0ull;
+  std::memcpy(&bits, &all_ones, sizeof bits);
+  values.push_back(bits);
+  for (int nuserdata : {0, 1, 4}) {
+    const ModelPtr m = ForeignModel(nuserdata);
+    for (double v : values) {
+      SCOPED_TRACE("nuserdata " + std::to_string(nuserdata));
+      mjData* d = mj_makeData(m.get());
+      for (int i = 0; i < nuserdata; ++i) d->userdata[i] = v;
+      d->qpos[0] = 0.5;
+      EXPECT_EQ(FindContext(m.get(), d), nullptr);
+      for (int k = 0; k < 3; ++k) mj_step(m.get(), d);
+      mj_forward(m.get(), d);
+      // the spring's force alone: -k q, computed by MuJoCo from the same qpos
+      EXPECT_EQ(d->qfrc_passive[0], -2.0 * d->qpos[0]);
+      mj_deleteData(d);
+    }
+  }
+  // and our simulation is untouched by all that
+  EXPECT_NO_THROW(sim.Step());
+}
+
+int g_prev_passive_calls = 0, g_prev_control_calls = 0;
+void PrevPassive(const mjModel*, mjData*) { ++g_prev_passive_calls; }
+void PrevControl(const mjModel*, mjData*) { ++g_prev_control_calls; }
+
+TEST(ForceCallbacksTest, ReleaseRestoresThePreviousCallbacksWhichStillServeOtherData) {
+  mjcb_passive = PrevPassive;
+  mjcb_control = PrevControl;
+  {
+    // (compiling a model runs the callbacks on the compiler's own mjData: those are foreign and
+    // reach the previous callbacks, so the counts start after the set-up)
+    EngineSim sim(TableParams(), kDt);
+    const ModelPtr m = ForeignModel(1);
+    mjData* d = mj_makeData(m.get());
+    EXPECT_NE(mjcb_passive, PrevPassive);
+    EXPECT_NE(mjcb_control, PrevControl);
+    g_prev_passive_calls = g_prev_control_calls = 0;
+    sim.SetState(Start());
+    sim.Step();
+    // our own data never reaches the previous callbacks
+    EXPECT_EQ(g_prev_passive_calls, 0);
+    EXPECT_EQ(g_prev_control_calls, 0);
+    // a foreign data reaches them through ours
+    mj_step(m.get(), d);
+    mj_deleteData(d);
+    EXPECT_EQ(g_prev_passive_calls, 1);  // the foreign model integrates with Euler: one stage
+    EXPECT_EQ(g_prev_control_calls, 1);
+    { EngineSim second(TableParams(), kDt); }
+    EXPECT_NE(mjcb_passive, PrevPassive);  // still ours while sim lives
+  }
+  EXPECT_EQ(mjcb_passive, PrevPassive);
+  EXPECT_EQ(mjcb_control, PrevControl);
+  mjcb_passive = nullptr;
+  mjcb_control = nullptr;
+}
+
+void LaterPassive(const mjModel*, mjData*) {}
+
+TEST(ForceCallbacksTest, ReleaseLeavesACallbackInstalledByOthersAfterUs) {
+  {
+    EngineSim sim(TableParams(), kDt);
+    mjcb_passive = LaterPassive;  // someone replaced ours while sim lived
+  }
+  EXPECT_EQ(mjcb_passive, LaterPassive);
+  EXPECT_EQ(mjcb_control, nullptr);
+  mjcb_passive = nullptr;
 }
 
 }  // namespace
