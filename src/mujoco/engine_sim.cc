@@ -57,6 +57,14 @@ void EngineSim::SetState(const State& s, double t) {
 
 State EngineSim::GetState() const { return ReadState(d_.get(), ctx_); }
 
+void EngineSim::SetIntegrator(int integrator) {
+  if (integrator != mjINT_RK4 && integrator != mjINT_EULER) {
+    throw std::invalid_argument("EngineSim::SetIntegrator: " + std::to_string(integrator) +
+                                " is not mjINT_RK4 or mjINT_EULER");
+  }
+  m_->opt.integrator = integrator;
+}
+
 void EngineSim::SetPolicy(RudderPolicy* policy, int control_every) {
   ctx_.policy = policy;
   ctx_.control_every = control_every < 1 ? 1 : control_every;
@@ -115,6 +123,10 @@ void EngineSim::ThrowIfMisused() const {
     throw Misuse(std::string("the model's option flag ") + flag +
                  " was disabled after loading: MuJoCo would run without the loads or "
                  "constraints the simulation needs");
+  }
+  if (!(m_->opt.timestep > 0) || !std::isfinite(m_->opt.timestep)) {
+    throw Misuse("the model's timestep was changed after loading to " +
+                 std::to_string(m_->opt.timestep) + " s (it must be positive and finite)");
   }
   if (!CallbacksInstalled()) {
     throw Misuse(

@@ -8,7 +8,8 @@
 // Misuse is an error, never a run without loads (force_callbacks.h): Step() throws
 // std::logic_error when the data was detached from its context (mj_resetData or an overwritten
 // userdata[0]; SetState attaches it again), was stepped with another model, when a disable flag
-// that drops the loads was set after loading, or when MuJoCo's callbacks were replaced. MuJoCo's
+// that drops the loads was set or the timestep made invalid after loading, or when MuJoCo's
+// callbacks were replaced. MuJoCo's
 // own reset of a bad state (mj_checkPos/Vel/Acc inside mj_step, with a warning in d->warning) is
 // not misuse: the context is attached again and the warnings are left for the caller to report.
 #ifndef STRATOSAT_MUJOCO_ENGINE_SIM_H_
@@ -45,6 +46,11 @@ class EngineSim {
   void SetState(const State& s, double t = 0.0);
   State GetState() const;
   double time() const { return d_->time; }
+
+  // MuJoCo's integrator for the following steps: mjINT_RK4 (the default) or mjINT_EULER (the
+  // scenario's choice; use this rather than writing the model's options). Throws
+  // std::invalid_argument for any other value.
+  void SetIntegrator(int integrator);
 
   // the rudder: a policy called once every control_every steps (not owned), or a constant delta
   void SetPolicy(RudderPolicy* policy, int control_every = 1);

@@ -246,6 +246,28 @@ TEST(EngineSimTest, LoadDroppingFlagSetAfterLoadingIsAnError) {
   }
 }
 
+TEST(EngineSimTest, InvalidTimestepSetAfterLoadingIsAnError) {
+  for (double dt : {0.0, -0.1, std::nan("")}) {
+    EngineSim sim(TableParams(), kDt);
+    sim.SetState(Start());
+    const_cast<mjModel*>(sim.model())->opt.timestep = dt;
+    EXPECT_NE(StepError(sim).find("timestep"), std::string::npos) << dt;
+  }
+}
+
+TEST(EngineSimTest, SetIntegratorAcceptsRk4AndEulerOnly) {
+  EngineSim sim(TableParams(), kDt);
+  sim.SetState(Start());
+  sim.SetIntegrator(mjINT_EULER);
+  EXPECT_EQ(sim.model()->opt.integrator, mjINT_EULER);
+  EXPECT_NO_THROW(sim.Step());
+  sim.SetIntegrator(mjINT_RK4);
+  EXPECT_EQ(sim.model()->opt.integrator, mjINT_RK4);
+  EXPECT_THROW(sim.SetIntegrator(mjINT_IMPLICIT), std::invalid_argument);
+  EXPECT_THROW(sim.SetIntegrator(7), std::invalid_argument);
+  EXPECT_EQ(sim.model()->opt.integrator, mjINT_RK4);
+}
+
 void OtherPassive(const mjModel*, mjData*) {}
 
 TEST(EngineSimTest, ReplacedCallbackIsAnError) {
