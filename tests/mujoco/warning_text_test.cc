@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mujoco/engine_sim.h"
+#include "support/test_params.h"
 
 namespace stratosat {
 namespace {
@@ -42,8 +43,7 @@ TEST(WarningTextTest, BadNumbersSayMuJoCoResetTheState) {
 
 class WarningSubjectTest : public ::testing::Test {
  protected:
-  WarningSubjectTest()
-      : sim_(LoadParams(std::string(STRATOSAT_MODELS_DIR) + "/params.toml"), 0.1) {}
+  WarningSubjectTest() : sim_(PaperParams(), 0.1) {}
   EngineSim sim_;
 };
 
