@@ -77,6 +77,7 @@ class EngineSim {
 
   const mjModel* model() const { return m_.get(); }
   mjData* data() { return d_.get(); }
+  const mjData* data() const { return d_.get(); }
   const Params& params() const { return ctx_.params; }
   const EngineIndex& index() const { return ctx_.idx; }
 

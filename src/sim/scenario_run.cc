@@ -53,8 +53,7 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
   recorder_.inner = policy_.get();
   if (engine_ == "mujoco") {
     sim_ = std::make_unique<EngineSim>(sc_.params, sc_.dt, sc_.mjcf_path);
-    mjModel* m = const_cast<mjModel*>(sim_->model());
-    m->opt.integrator = sc_.integrator == "RK4" ? mjINT_RK4 : mjINT_EULER;
+    sim_->SetIntegrator(sc_.integrator == "RK4" ? mjINT_RK4 : mjINT_EULER);
     sim_->SetState(sc_.initial);
     sim_->SetPolicy(&recorder_, 1);
   } else {
@@ -158,7 +157,7 @@ void ScenarioRun::CheckHealth(double t0, const State& s0, const Sample& row) con
   // MuJoCo's warnings first: after a bad number MuJoCo has reset mjData, so its (finite) state is
   // not the simulation's and the warning is the only record of what happened
   if (sim_) {
-    f.mujoco_warnings = RaisedWarnings(sim_->model(), const_cast<EngineSim*>(sim_.get())->data());
+    f.mujoco_warnings = RaisedWarnings(sim_->model(), sim_->data());
     if (!f.mujoco_warnings.empty()) {
       f.last_sample.delta = AppliedDelta();
       f.last_sample.aero = model_.Aero(s0.q, s0.qd, f.last_sample.delta);
@@ -166,6 +165,8 @@ void ScenarioRun::CheckHealth(double t0, const State& s0, const Sample& row) con
       for (size_t i = 1; i < f.mujoco_warnings.size(); ++i) {
         f.cause += "; and " + f.mujoco_warnings[i].Text();
       }
+      // MuJoCo's own words, caught by our warning handler (mujoco/mujoco_messages.h)
+      if (!sim_->last_warning().empty()) f.cause += " (MuJoCo: \"" + sim_->last_warning() + "\")";
       throw DivergenceError(f);
     }
   }
