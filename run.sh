@@ -6,7 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")"
 bash tools/setup.sh
 out=out/paper_orbit_change
-./build/stratosat run scenarios/paper_orbit_change.toml --out "$out" "$@"
+# --overwrite: a rerun replaces the results of the last one (a failed rerun keeps them and writes
+# timeseries.partial.csv and summary.partial.json beside them)
+./build/stratosat run scenarios/paper_orbit_change.toml --out "$out" --overwrite "$@"
 /usr/bin/python3 tools/plot_fig2.py "$out/timeseries.csv" --out "$out"
 ./build/stratosat render scenarios/paper_orbit_change.toml --out "$out/video.mp4"
 echo "outputs in $out/"

@@ -116,6 +116,7 @@ void PaperScenario(benchmark::State& state) {
   RunOutput out;
   out.out_dir = dir;
   out.progress = false;
+  out.overwrite = true;  // the folder of an earlier benchmark run
   for (auto _ : state) {
     const RunResult r = RunScenario(Paper(), "mujoco", out);
     state.counters["real_time_factor"] = r.summary["real_time_factor"].get<double>();

@@ -7,10 +7,11 @@
 #   mujoco     the MJCF, the engine model and its callbacks            control  the 4-level controller
 #   analytic   the Lagrange reference model (Eigen)
 #   model      parameters, state, frames, aerodynamic law
-#   io         TOML input, input errors, atomic output files
+#   io         TOML input, input errors, atomic output files, output folders, SHA-256
 # Every header is included by its path below src/, e.g. "model/params.h".
 
-add_library(stratosat_io io/toml_input.cc io/atomic_file.cc)
+add_library(stratosat_io io/toml_input.cc io/atomic_file.cc io/output_folder.cc io/sha256.cc
+                         io/path_component.cc)
 target_include_directories(stratosat_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stratosat_io PUBLIC tomlplusplus::tomlplusplus)
 

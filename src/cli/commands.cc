@@ -1,20 +1,70 @@
 #include "cli/commands.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "io/input_error.h"
+#include "io/output_error.h"
 #include "io/scenario.h"
 #include "model/params.h"
 #include "mujoco/mjcf_builder.h"
 #include "render/render_run.h"
+#include "render/video_encoder.h"
 #include "sim/interrupt.h"
 #include "sim/run_scenario.h"
 #include "sim/scenario_run.h"
 #include "validation/validation.h"
 
 namespace stratosat {
+
+namespace {
+
+// text to standard output, checked: a closed pipe or a full disk is an output error (exit 5)
+void WriteStandardOutput(const std::string& text) {
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
+    const int e = errno;
+    throw OutputError("standard output",
+                      "could not be written: " + std::string(e ? std::strerror(e) : "error"));
+  }
+}
+
+void NoteRemoved(const std::vector<std::string>& removed) {
+  for (const std::string& p : removed) {
+    std::cerr << "note: removed " << p << ", a temporary file left by a run that was killed\n";
+  }
+}
+
+// a file output: its checks before the work (AtomicFile), the text, then committed
+class FileOutput {
+ public:
+  explicit FileOutput(const std::string& path) {
+    if (path.empty()) return;
+    file_ = std::make_unique<AtomicFile>(path);
+    NoteRemoved(file_->stale_removed());
+  }
+  void Commit(const std::string& text) {
+    if (!file_) return;
+    file_->Write(text);
+    file_->Commit();
+  }
+
+ private:
+  std::unique_ptr<AtomicFile> file_;
+};
+
+// a render stopped by SIGINT, SIGTERM or SIGHUP
+struct RenderInterrupted : std::runtime_error {
+  RenderInterrupted() : std::runtime_error("interrupted") {}
+};
+
+}  // namespace
 
 nlohmann::json ValidationFigures(const std::string& params_path) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -54,13 +104,10 @@ nlohmann::json ValidationFigures(const std::string& params_path) {
 }
 
 int RunValidate(const ValidateOptions& o) {
+  FileOutput file(o.out);  // checked before the comparisons run
   const nlohmann::json j = ValidationFigures(o.params);
-  if (!o.out.empty()) {
-    AtomicFile f(o.out);
-    f.stream() << j.dump(2) << "\n";
-    f.Commit();
-  }
-  std::cout << j.dump(2) << std::endl;
+  file.Commit(j.dump(2) + "\n");
+  WriteStandardOutput(j.dump(2) + "\n");
   return 0;
 }
 
@@ -69,33 +116,53 @@ int RunScenarioCommand(const RunOptions& o) {
   RunOutput out;
   out.out_dir = o.out.empty() ? "out/" + sc.name : o.out;
   out.progress = o.progress;
+  out.overwrite = o.overwrite;
+  out.allow_large_output = o.allow_large_output;
   const RunResult r = RunScenario(sc, o.engine, out);
-  std::cout << r.summary.dump(2) << std::endl;
-  std::cerr << "wrote " << out.out_dir << "/timeseries.csv and " << out.out_dir
-            << "/summary.json\n";
-  if (r.completed) return 0;
-  std::cerr << "error: " << r.summary.value("error", std::string("run did not complete")) << "\n";
-  return r.summary["status"] == "interrupted" ? 4 : 3;
+  for (const std::string& n : r.notes) std::cerr << "note: " << n << "\n";
+  if (!r.csv_path.empty() || !r.summary_path.empty()) {
+    std::cerr << "wrote " << (r.csv_path.empty() ? "no CSV" : r.csv_path) << " and "
+              << (r.summary_path.empty() ? "no summary" : r.summary_path) << "\n";
+  }
+  if (r.exit_code != 0 && r.summary.contains("error")) {
+    std::cerr << "error: " << r.summary["error"].get<std::string>() << "\n";
+  }
+  for (const std::string& e : r.errors) std::cerr << "error: " << e << "\n";
+  WriteStandardOutput(r.summary.dump(2) + "\n");
+  return r.exit_code;
 }
 
 int RunRenderCommand(const RenderCommandOptions& o) {
+  // first: a signal during the set-up ends the render cleanly too
+  ScopedInterruptHandler interrupt_handler;
   const Scenario sc = LoadScenario(o.scenario);
   RenderOptions ro;
   ParseSize(o.size, &ro.width, &ro.height);
   ro.fps = o.fps;
   // the whole run in about 40 s of video unless a speed is given
-  ro.speed = o.speed > 0 ? o.speed : std::max(sc.duration / 40.0, 1e-3);
+  ro.speed = o.speed_given ? o.speed : std::max(sc.duration / 40.0, 1e-3);
+  ro.allow_large_output = o.allow_large_output;
   ro.out = o.out.empty() ? "out/" + sc.name + "/video.mp4" : o.out;
   ro.progress = o.progress;
   ro.style.title = sc.name;
+  // every check before the first frame: options, output, ffmpeg
+  VideoFrameCount(sc.duration, ro);
+  if (o.out.empty()) EnsureDirectory("out/" + sc.name);  // the default folder, as `run` makes it
+  CheckOutputTarget(ro.out, WriteThrough::kRefuse);
+  if (FindProgram("ffmpeg").empty()) {
+    throw InputError("ffmpeg", "", "the program was not found on PATH; it encodes the video",
+                     "install it, e.g. `apt-get install ffmpeg`");
+  }
+  NoteRemoved(RemoveStaleTemps(ro.out));
   ScenarioRun run(sc, "mujoco");
   const Trajectory& traj = sc.trajectory;
   const bool closed = !sc.open_loop;
   auto advance = [&](EngineSim&, double t) {
     while (!run.done() && run.time() < t - 0.5 * sc.dt) {
-      if (InterruptRequested()) throw DivergenceError(run.time(), "interrupted by a signal");
+      if (InterruptRequested()) throw RenderInterrupted();
       run.Step();
     }
+    if (InterruptRequested()) throw RenderInterrupted();
   };
   auto overlay = [&](EngineSim& sim) {
     const State s = sim.GetState();
@@ -107,28 +174,38 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     ov.psi = s.q[kPsi];
     return ov;
   };
-  ScopedInterruptHandler interrupt_handler;
   try {
     const RenderStats st = RenderRun(*run.engine(), advance, overlay, sc.duration, ro);
     std::cerr << "wrote " << ro.out << " (" << st.frames << " frames at " << ro.width << "x"
               << ro.height << ", " << st.wall_s << " s: simulate " << st.simulate_s << " s, render "
               << st.render_s << " s, encode " << st.encode_s << " s)\n";
   } catch (const DivergenceError& e) {
-    std::cerr << "error: " << e.what() << " (no video written)\n";
-    return InterruptRequested() ? 4 : 3;
+    if (!InterruptRequested()) {
+      std::cerr << "error: " << e.what() << " (no video written)\n";
+      return 3;
+    }
+    std::cerr << "error: " << InterruptMessage() << " at t = " << run.time()
+              << " s (no video written)\n";
+    return 4;
+  } catch (const std::exception& e) {
+    // a signal to the whole process group stops ffmpeg too: the broken pipe or ffmpeg's failure
+    // that follows is the interruption, not an error of the output
+    if (!InterruptRequested()) throw;
+    std::cerr << "error: " << InterruptMessage() << " at t = " << run.time()
+              << " s (no video written)\n";
+    return 4;
   }
   return 0;
 }
 
 int RunExport(const ExportOptions& o) {
+  FileOutput file(o.out);  // checked before the parameters are read
   const Params p = LoadParams(o.params);
   const std::string xml = BuildMjcf(p);
   if (o.out.empty()) {
-    std::cout << xml;
+    WriteStandardOutput(xml);
   } else {
-    AtomicFile f(o.out);
-    f.stream() << xml;
-    f.Commit();
+    file.Commit(xml);
   }
   return 0;
 }

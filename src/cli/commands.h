@@ -20,19 +20,26 @@ struct RunOptions {
   std::string engine;  // empty: the scenario's
   std::string out;     // empty: out/<scenario name>
   bool progress = true;
+  bool overwrite = false;           // --overwrite: an occupied folder (sim/run_scenario.h)
+  bool allow_large_output = false;  // --allow-large-output: a CSV above 2 GiB
 };
-// exit code: 0 completed, 3 diverged, 4 interrupted
+// exit code: 0 completed, 3 diverged, 4 interrupted, 5 an output could not be written
 int RunScenarioCommand(const RunOptions& o);
 
 struct RenderCommandOptions {
   std::string scenario;
   std::string out;  // empty: out/<scenario name>/video.mp4
   std::string size = "1280x720";
-  double fps = 30;   // [1/s]
-  double speed = 0;  // simulated seconds per video second; 0: duration / 40 s
+  double fps = 30;           // [1/s]
+  double speed = 0;          // simulated seconds per video second (when speed_given)
+  bool speed_given = false;  // false: duration / 40 s (the run in 40 s of video)
   bool progress = true;
+  bool allow_large_output = false;  // --allow-large-output: more than 100000 frames
 };
-// renders the scenario's MuJoCo run to an MP4; exit code 0, 3 diverged, 4 interrupted
+// renders the scenario's MuJoCo run to an MP4; exit code 0, 3 diverged, 4 interrupted, 5 the video
+// could not be written. The options, the output (a regular file or a new name in an existing,
+// writable folder; the default out/<scenario name>/ is created) and ffmpeg are checked before the
+// first frame.
 int RunRenderCommand(const RenderCommandOptions& o);
 
 struct ExportOptions {

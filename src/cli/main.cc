@@ -1,23 +1,32 @@
 // stratosat: command-line front end.
 //
 //   stratosat validate [--params FILE] [--out FILE.json]   engine vs analytic figures as JSON
-//   stratosat run SCENARIO [--out DIR] [--engine mujoco|analytic]
-//                                                          -> DIR/timeseries.csv, DIR/summary.json
+//   stratosat run SCENARIO [--out DIR] [--engine mujoco|analytic] [--overwrite]
+//                          [--allow-large-output]          -> DIR/timeseries.csv, DIR/summary.json
 //   stratosat render SCENARIO [--out FILE.mp4] [--size WxH] [--fps F] [--speed N]
-//                                                          headless MP4 of the MuJoCo run
+//                             [--allow-large-output]       headless MP4 of the MuJoCo run
 //   stratosat export-mjcf [--params FILE] [--out FILE.xml]  the MJCF generated from the parameters
 //
-// Exit codes: 0 success, 1 internal error, 2 bad input, 3 diverged, 4 interrupted (SIGINT/SIGTERM).
+// Exit codes: 0 success, 1 internal error, 2 bad input (files, options, output paths), 3 diverged,
+// 4 interrupted (SIGINT, SIGTERM or SIGHUP), 5 an output could not be written (disk full, file
+// size limit, I/O error, ffmpeg failed, a closed standard output).
+//
+// SIGPIPE and SIGXFSZ are ignored: a write to a closed pipe or beyond the file-size limit (ulimit
+// -f) then fails with EPIPE or EFBIG, which is reported (exit 5), instead of killing the program.
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
 #include "cli/commands.h"
 #include "io/input_error.h"
+#include "io/output_error.h"
 
 int main(int argc, char** argv) {
   using namespace stratosat;
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"stratosat: stratospheric satellite simulator (Xu & Huo 2014)"};
   app.require_subcommand(1);
   const std::string default_params = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
@@ -37,6 +46,11 @@ int main(int argc, char** argv) {
   run->add_option("--out", ro.out, "output folder (default: out/<scenario name>)");
   run->add_flag(
       "--no-progress", [&](std::int64_t) { ro.progress = false; }, "no progress bar");
+  run->add_flag("--overwrite", ro.overwrite,
+                "replace the results in an occupied output folder (a failed run keeps complete "
+                "results and writes timeseries.partial.csv, summary.partial.json)");
+  run->add_flag("--allow-large-output", ro.allow_large_output,
+                "write a timeseries.csv estimated above 2 GiB");
 
   RenderCommandOptions vo2;
   auto* render =
@@ -45,10 +59,17 @@ int main(int argc, char** argv) {
   render->add_option("--out", vo2.out, "video file (default: out/<scenario name>/video.mp4)");
   render->add_option("--size", vo2.size, "frame size WxH (default 1280x720)");
   render->add_option("--fps", vo2.fps, "frames per second (default 30)");
-  render->add_option("--speed", vo2.speed,
-                     "simulated seconds per video second (default: the run in 40 s of video)");
+  render->add_option_function<double>(
+      "--speed",
+      [&](const double& v) {
+        vo2.speed = v;
+        vo2.speed_given = true;
+      },
+      "simulated seconds per video second (default: the run in 40 s of video)");
   render->add_flag(
       "--no-progress", [&](std::int64_t) { vo2.progress = false; }, "no progress bar");
+  render->add_flag("--allow-large-output", vo2.allow_large_output,
+                   "render a video of more than 100000 frames");
 
   ExportOptions eo;
   eo.params = default_params;
@@ -82,6 +103,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 5;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 1;

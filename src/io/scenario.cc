@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/input_error.h"
+#include "io/path_component.h"
 #include "io/toml_input.h"
 
 namespace stratosat {
@@ -32,6 +33,11 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
   Scenario s;
   s.path = path;
   s.name = in.String("scenario", "name");
+  // the default output folder is out/NAME: one safe path component
+  if (const std::string why = PathComponentProblem(s.name); !why.empty()) {
+    throw InputError(path, "scenario.name" + TomlInput::Line(*in.Node("scenario", "name")), why,
+                     kPathComponentAccepted);
+  }
   s.params_path = Resolve(base_dir, in.String("scenario", "params"));
   if (in.Has("scenario", "mjcf")) {
     // checked here so the message names the scenario key; MuJoCo reports what is wrong inside it

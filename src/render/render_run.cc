@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <stdexcept>
 #include <vector>
 
@@ -39,45 +38,79 @@ void DrawProgress(int done, int total, double t_sim, double wall) {
 
 }  // namespace
 
+namespace {
+
+std::string Figure(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
+
 void ParseSize(const std::string& text, int* width, int* height) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 16 || h < 16 || w > 8192 || h > 8192 || w % 2 || h % 2) {
+  const auto bad = [&] {
     throw InputError("command line", "--size", "\"" + text + "\" is not a frame size",
                      "WIDTHxHEIGHT, even numbers from 16 to 8192, e.g. 1280x720");
+  };
+  // digits, 'x', digits and nothing else; at most 4 digits each, so the conversion cannot overflow
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos) bad();
+  const std::string a = text.substr(0, x), b = text.substr(x + 1);
+  for (const std::string& d : {a, b}) {
+    if (d.empty() || d.size() > 4 || d.find_first_not_of("0123456789") != std::string::npos) bad();
   }
+  const int w = std::stoi(a), h = std::stoi(b);
+  if (w < 16 || h < 16 || w > 8192 || h > 8192 || w % 2 || h % 2) bad();
   *width = w;
   *height = h;
+}
+
+int VideoFrameCount(double duration, const RenderOptions& opts) {
+  if (!(opts.fps >= kMinFps && opts.fps <= kMaxFps)) {
+    throw InputError("command line", "--fps", "out of range: " + Figure(opts.fps),
+                     "1 <= fps <= 240 frames per second");
+  }
+  if (!(opts.speed > 0 && opts.speed <= kMaxSpeed)) {
+    throw InputError("command line", "--speed", "out of range: " + Figure(opts.speed),
+                     "0 < speed <= 1e9 simulated seconds per video second");
+  }
+  if (!(duration >= 0) || !std::isfinite(duration)) {
+    throw InputError("scenario", "simulation.duration", "out of range: " + Figure(duration),
+                     "a finite time >= 0 s");
+  }
+  // in double: a tiny speed gives a huge (or infinite) count, refused below instead of overflowing
+  const double dt_frame = opts.speed / opts.fps;
+  const double n = std::max(1.0, std::ceil(duration / dt_frame - 1e-9));
+  const std::string figure = "the video would have " + Figure(n) + " frames (" +
+                             Figure(n / opts.fps / 60) + " min at " + Figure(opts.fps) + " fps)";
+  if (!(n <= static_cast<double>(INT_MAX))) {
+    throw InputError("command line", "--speed", figure + ", more than can be rendered",
+                     "at most 2147483647 frames: a larger --speed or a smaller --fps");
+  }
+  if (n > kMaxVideoFrames && !opts.allow_large_output) {
+    throw InputError("command line", "--speed", figure + ", above the limit of 100000 frames",
+                     "a larger --speed or a smaller --fps, or --allow-large-output");
+  }
+  return static_cast<int>(n);
 }
 
 RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, double)>& advance,
                       const std::function<Overlay(EngineSim&)>& overlay, double duration,
                       const RenderOptions& opts) {
-  if (!(opts.fps > 0) || !std::isfinite(opts.fps)) {
-    throw InputError("command line", "--fps", "out of range", "a positive frame rate [1/s]");
-  }
-  if (!(opts.speed > 0) || !std::isfinite(opts.speed)) {
-    throw InputError("command line", "--speed", "out of range",
-                     "a positive number of simulated seconds per video second");
-  }
-  if (!(duration >= 0) || !std::isfinite(duration)) {
-    throw InputError("command line", "duration", "out of range", "a finite time >= 0 s");
-  }
+  const int n = VideoFrameCount(duration, opts);
+  const double dt_frame = opts.speed / opts.fps;
   const auto t0 = Clock::now();
   RenderStats stats;
-  const std::filesystem::path out(opts.out);
-  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  // the output and ffmpeg checked (and the temporary file created) before the first frame
+  VideoEncoder encoder(opts.out, opts.width, opts.height, opts.fps);
 
   // frame k at t_k = t_start + k * dt_frame; the last frame at or before the end
-  const double dt_frame = opts.speed / opts.fps;
-  const int n = std::max(1, static_cast<int>(std::ceil(duration / dt_frame - 1e-9)));
   const double t_start = sim.time();
   FrameStyle style = opts.style;
   if (std::isnan(style.wind_balloon)) style.wind_balloon = sim.params().V35;
   if (std::isnan(style.wind_sail)) style.wind_sail = sim.params().V20;
   FrameRenderer renderer(sim.model(), opts.width, opts.height, style);
-  VideoEncoder encoder(opts.out, opts.width, opts.height, opts.fps);
   const bool bar = opts.progress && isatty(STDERR_FILENO);
   std::vector<unsigned char> rgb;
   for (int k = 0; k < n; ++k) {

@@ -3,10 +3,12 @@
 //
 // Frame k shows the state at t_k = k * speed / fps [s] (speed: simulated seconds per video second),
 // for k = 0 .. n - 1 with n = max(1, ceil(duration * fps / speed)): 10000 s at the defaults (30
-// fps, speed 250) is 1200 frames, 40 s of video.
+// fps, speed 250) is 1200 frames, 40 s of video. n is computed in double and checked before it
+// becomes an int: at most kMaxVideoFrames unless allow_large_output, never above 2^31 - 1.
 #ifndef STRATOSAT_RENDER_RENDER_RUN_H_
 #define STRATOSAT_RENDER_RENDER_RUN_H_
 
+#include <climits>
 #include <functional>
 #include <string>
 #include <vector>
@@ -16,13 +18,20 @@
 
 namespace stratosat {
 
+inline constexpr double kMinFps = 1, kMaxFps = 240;  // [1/s]: what video players show
+// [simulated s per video s]: 1e9 puts the longest scenario (1e7 s) into one frame
+inline constexpr double kMaxSpeed = 1e9;
+// frames without allow_large_output: 100000 is 55 min of video at 30 fps
+inline constexpr double kMaxVideoFrames = 100000;
+
 struct RenderOptions {
   std::string out = "out/video.mp4";
-  int width = 1280, height = 720;  // [pixels], even
-  double fps = 30;                 // video frame rate [1/s]
-  double speed = 250;              // simulated seconds per video second: 10000 s -> 40 s
-  bool progress = true;            // progress bar on stderr (only when stderr is a terminal)
-  FrameStyle style;                // what the frames look like
+  int width = 1280, height = 720;   // [pixels], even
+  double fps = 30;                  // video frame rate [1/s]
+  double speed = 250;               // simulated seconds per video second: 10000 s -> 40 s
+  bool progress = true;             // progress bar on stderr (only when stderr is a terminal)
+  bool allow_large_output = false;  // more than kMaxVideoFrames frames
+  FrameStyle style;                 // what the frames look like
   // optional: called with each frame (index k, simulated time [s], RGB rows from the top)
   std::function<void(int, double, const std::vector<unsigned char>&)> on_frame;
 };
@@ -38,13 +47,19 @@ struct RenderStats {
 // Renders sim from its current state to duration [s] of simulated time into opts.out.
 //   advance(sim, t):  steps the simulation (at its own step) until sim.time() reaches t [s]
 //   overlay(sim):     the numbers shown for the current state (Overlay: t, y, y_d, delta, psi)
-// Creates the output's folder if needed. Throws InputError for bad options, std::runtime_error when
-// ffmpeg is missing or fails; the output then does not exist.
+// Everything is checked before the first frame: the options (VideoFrameCount), the output (a regular
+// file or a new name in an existing, writable folder; io/atomic_file.h) and ffmpeg (VideoEncoder).
+// Throws InputError for those, OutputError when ffmpeg fails or the video cannot be written, and
+// whatever advance() throws; the output is then unchanged and no temporary file is left.
 RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, double)>& advance,
                       const std::function<Overlay(EngineSim&)>& overlay, double duration,
                       const RenderOptions& opts);
 
-// "WxH" -> width, height; throws InputError naming the accepted form
+// the number of frames n (above) for a run of duration [s]; throws InputError for fps or speed out
+// of range and for too many frames, with the figure
+int VideoFrameCount(double duration, const RenderOptions& opts);
+
+// "WxH" (digits only) -> width, height; throws InputError naming the accepted form
 void ParseSize(const std::string& text, int* width, int* height);
 
 }  // namespace stratosat

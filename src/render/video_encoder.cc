@@ -10,6 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/input_error.h"
+#include "io/output_error.h"
+
 namespace stratosat {
 
 namespace {
@@ -25,13 +28,6 @@ std::string ShellQuote(const std::string& s) {
     }
   }
   return q + "'";
-}
-
-std::string TempPath(const std::string& out) {
-  const std::string ext = ".mp4";
-  const bool has_ext =
-      out.size() >= ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0;
-  return (has_ext ? out.substr(0, out.size() - ext.size()) : out) + ".tmp.mp4";
 }
 
 }  // namespace
@@ -71,31 +67,34 @@ void WriteImage(const std::string& path, const unsigned char* rgb, int width, in
 }
 
 VideoEncoder::VideoEncoder(const std::string& out, int width, int height, double fps)
-    : out_(out), tmp_(TempPath(out)), width_(width), height_(height) {
+    : out_(out), width_(width), height_(height) {
   if (width < 16 || height < 16 || width % 2 || height % 2) {
-    throw std::runtime_error("video size must be even and at least 16x16 (H.264 yuv420p), got " +
-                             std::to_string(width) + "x" + std::to_string(height));
+    throw InputError("video", "size", std::to_string(width) + "x" + std::to_string(height),
+                     "even numbers, at least 16x16 (H.264 yuv420p)");
   }
   if (!(fps > 0) || !std::isfinite(fps) || fps > 1000) {
-    throw std::runtime_error("video frame rate must be in (0, 1000] frames per second");
+    throw InputError("video", "frame rate", "out of range", "0 < fps <= 1000 frames per second");
   }
+  CheckOutputTarget(out, WriteThrough::kRefuse);
   const std::string ffmpeg = FindProgram("ffmpeg");
   if (ffmpeg.empty()) {
-    throw std::runtime_error(
-        "the ffmpeg program was not found on PATH; it encodes the video (install it, e.g. "
-        "`apt-get install ffmpeg`)");
+    throw InputError("ffmpeg", "", "the program was not found on PATH; it encodes the video",
+                     "install it, e.g. `apt-get install ffmpeg`");
   }
+  tmp_ = std::make_unique<TempFile>(out);
+  tmp_path_ = tmp_->path();
   std::ostringstream cmd;
   cmd.precision(17);
   cmd << ShellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x"
       << height << " -r " << fps
       << " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -movflags +faststart -f mp4 "
-      << ShellQuote(tmp_);
+      << ShellQuote(tmp_path_);
   old_sigpipe_ = std::signal(SIGPIPE, SIG_IGN);
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) {
+    const int e = errno;
     std::signal(SIGPIPE, old_sigpipe_);
-    throw std::runtime_error("could not start ffmpeg: " + std::string(std::strerror(errno)));
+    throw OutputError(out, "could not start ffmpeg: " + std::string(std::strerror(e)));
   }
 }
 
@@ -104,12 +103,13 @@ VideoEncoder::~VideoEncoder() {
 }
 
 void VideoEncoder::WriteFrame(const unsigned char* rgb) {
-  if (!pipe_) throw std::runtime_error("VideoEncoder: WriteFrame after Close");
+  if (!pipe_) throw std::logic_error("VideoEncoder: WriteFrame after Close");
   const size_t n = static_cast<size_t>(width_) * height_ * 3;
   if (std::fwrite(rgb, 1, n, pipe_) != n) {
+    const int e = errno;
     Abort();
-    throw std::runtime_error("ffmpeg stopped accepting frames while writing " + out_ +
-                             " (see its message above)");
+    throw OutputError(out_, "ffmpeg stopped accepting frames (" + std::string(std::strerror(e)) +
+                                "; its message, if any, is above)");
   }
   ++frames_;
 }
@@ -120,22 +120,28 @@ void VideoEncoder::Close() {
   pipe_ = nullptr;
   std::signal(SIGPIPE, old_sigpipe_);
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error("ffmpeg failed to encode " + out_ + " (exit status " +
-                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    tmp_->Remove();
+    const std::string how = status != -1 && WIFSIGNALED(status)
+                                ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                : "failed (exit status " +
+                                      std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                                      "; its message, if any, is above)";
+    throw OutputError(out_, "ffmpeg " + how);
   }
-  if (std::rename(tmp_.c_str(), out_.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp_.c_str());
-    throw std::runtime_error("could not rename " + tmp_ + " to " + out_ + ": " + why);
+  // ffmpeg wrote through its own descriptor; syncing ours syncs the same file
+  if (fsync(tmp_->fd()) != 0) {
+    const int e = errno;
+    tmp_->Remove();
+    throw OutputError(out_, "could not be written to disk: " + std::string(std::strerror(e)));
   }
+  tmp_->RenameTo(out_);
 }
 
 void VideoEncoder::Abort() {
   if (pipe_) pclose(pipe_);
   pipe_ = nullptr;
   std::signal(SIGPIPE, old_sigpipe_);
-  std::remove(tmp_.c_str());
+  tmp_->Remove();
 }
 
 }  // namespace stratosat

@@ -1,15 +1,22 @@
 // H.264 MP4 encoding through a pipe to the ffmpeg program: raw RGB frames in, a file out.
 //
-// ffmpeg writes OUT.tmp.mp4 (beside OUT); Close() waits for it and renames the file to OUT only
-// when ffmpeg succeeded, so an interrupted or failed run never leaves a half-written video under
-// the final name (as AtomicFile does for text outputs). A VideoEncoder destroyed without Close()
-// stops ffmpeg and removes the temporary file.
+// ffmpeg writes a temporary file beside OUT, unique to this encoder (io/atomic_file.h: TempFile,
+// ".NAME.stratosat-tmp-XXXXXX", created exclusively and locked), so two renders into one OUT never
+// share it; Close() waits for ffmpeg and renames the file to OUT only when ffmpeg succeeded, so an
+// interrupted or failed run never leaves a half-written video under the final name. A
+// VideoEncoder destroyed without Close() stops ffmpeg and removes the temporary file. OUT follows
+// the rules of io/atomic_file.h with WriteThrough::kRefuse: an MP4 is written with seeks, so it
+// must be a regular file or a new name (a link, folder, device or FIFO is refused).
 #ifndef STRATOSAT_RENDER_VIDEO_ENCODER_H_
 #define STRATOSAT_RENDER_VIDEO_ENCODER_H_
 
 #include <csignal>
 #include <cstdio>
+#include <memory>
 #include <string>
+#include <vector>
+
+#include "io/atomic_file.h"
 
 namespace stratosat {
 
@@ -24,25 +31,31 @@ void WriteImage(const std::string& path, const unsigned char* rgb, int width, in
 class VideoEncoder {
  public:
   // out: the .mp4 to write; width, height: frame size [pixels] (even, as yuv420p needs); fps: frame
-  // rate [1/s]. Throws std::runtime_error when ffmpeg is missing or cannot be started, or when
-  // the arguments are out of range.
+  // rate [1/s]. Throws InputError when the arguments are out of range, out is not an acceptable
+  // output, or ffmpeg is missing; OutputError when ffmpeg cannot be started.
   VideoEncoder(const std::string& out, int width, int height, double fps);
   ~VideoEncoder();
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // one frame, width * height * 3 bytes of RGB, rows from the top; throws when ffmpeg stopped
+  // one frame, width * height * 3 bytes of RGB, rows from the top; throws OutputError when ffmpeg
+  // stopped
   void WriteFrame(const unsigned char* rgb);
-  // finishes the file and renames it into place; throws (and removes the temporary) on failure
+  // finishes the file and renames it into place; throws OutputError (ffmpeg failed, the file could
+  // not be synced or renamed) or InputError (OUT became a link or folder meanwhile), and removes
+  // the temporary file
   void Close();
 
   int frames() const { return frames_; }
-  const std::string& temp_path() const { return tmp_; }
+  const std::string& temp_path() const { return tmp_path_; }
+  // temporary files of OUT that killed renders left, removed at the start
+  const std::vector<std::string>& stale_removed() const { return tmp_->stale_removed(); }
 
  private:
   void Abort();
 
-  std::string out_, tmp_;
+  std::string out_, tmp_path_;
+  std::unique_ptr<TempFile> tmp_;
   int width_, height_;
   int frames_ = 0;
   FILE* pipe_ = nullptr;

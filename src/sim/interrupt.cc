@@ -1,28 +1,66 @@
 #include "sim/interrupt.h"
 
-#include <csignal>
+#include <signal.h>
+
+#include <atomic>
+#include <mutex>
 
 namespace stratosat {
 
 namespace {
 
-// set by SIGINT / SIGTERM; a signal handler can only reach a global
-volatile std::sig_atomic_t g_interrupt = 0;
-void OnSignal(int) { g_interrupt = 1; }
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+constexpr int kCount = sizeof kSignals / sizeof kSignals[0];
+
+// the first signal caught; a signal handler can only reach a global, and a lock-free atomic is
+// async-signal-safe (and race-free for the threads that poll it)
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+// the number of live scopes and the handlers they replaced, under g_mutex
+std::mutex g_mutex;
+int g_scopes = 0;
+struct sigaction g_previous[kCount];
+
+extern "C" void OnSignal(int sig) {
+  int none = 0;
+  g_signal.compare_exchange_strong(none, sig);
+}
 
 }  // namespace
 
-bool InterruptRequested() { return g_interrupt != 0; }
-
 ScopedInterruptHandler::ScopedInterruptHandler() {
-  g_interrupt = 0;
-  old_int_ = std::signal(SIGINT, OnSignal);
-  old_term_ = std::signal(SIGTERM, OnSignal);
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (g_scopes++ > 0) return;
+  g_signal = 0;
+  struct sigaction sa = {};
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // writes and waits go on; the loops see the flag
+  for (int i = 0; i < kCount; ++i) sigaction(kSignals[i], &sa, &g_previous[i]);
 }
 
 ScopedInterruptHandler::~ScopedInterruptHandler() {
-  std::signal(SIGINT, old_int_);
-  std::signal(SIGTERM, old_term_);
+  std::lock_guard<std::mutex> lock(g_mutex);
+  if (--g_scopes > 0) return;
+  for (int i = 0; i < kCount; ++i) sigaction(kSignals[i], &g_previous[i], nullptr);
+}
+
+bool InterruptRequested() { return g_signal.load() != 0; }
+
+int InterruptSignal() { return g_signal.load(); }
+
+const char* InterruptMessage() {
+  switch (g_signal.load()) {
+    case SIGINT:
+      return "interrupted by SIGINT";
+    case SIGTERM:
+      return "interrupted by SIGTERM";
+    case SIGHUP:
+      return "interrupted by SIGHUP";
+    default:
+      return "interrupted by a signal";
+  }
 }
 
 }  // namespace stratosat

@@ -1,12 +1,20 @@
 #include "sim/run_scenario.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
 
 #include "io/atomic_file.h"
+#include "io/input_error.h"
+#include "io/output_error.h"
+#include "io/output_folder.h"
 #include "sim/interrupt.h"
 #include "sim/run_metrics.h"
 #include "sim/sample.h"
@@ -14,17 +22,98 @@
 
 namespace stratosat {
 
+namespace {
+
+constexpr const char* kCsv = "timeseries.csv";
+constexpr const char* kSummary = "summary.json";
+constexpr const char* kPartialCsv = "timeseries.partial.csv";
+constexpr const char* kPartialSummary = "summary.partial.json";
+
+bool IsRegular(const std::string& path) {
+  struct stat st;
+  return lstat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// true when the summary at path is known to be a failed run's (it parses and its status is not
+// "completed"): results that may be replaced by another failed run's
+bool RecordsFailedRun(const std::string& path) {
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (!j.is_object()) return false;
+  const auto status = j.find("status");
+  return status != j.end() && status->is_string() && *status != "completed";
+}
+
+// a row every `every` steps: sample_interval / dt rounded, computed in double so no value of the
+// two overflows the count
+long SampleEvery(const Scenario& sc) {
+  const double ratio = std::round(sc.sample_interval / sc.dt);
+  return ratio >= 1e18 ? static_cast<long>(1e18) : std::max(1L, static_cast<long>(ratio));
+}
+
+std::string Mib(double bytes) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f MiB", bytes / 1048576.0);
+  return buf;
+}
+
+}  // namespace
+
+double EstimatedCsvBytes(long total_steps, long every) {
+  // rows at steps 0, every, 2 every, ... below total_steps, and the final row; plus the header
+  const double rows = std::ceil(static_cast<double>(total_steps) / static_cast<double>(every)) + 1;
+  return rows * kMaxRowBytes + static_cast<double>(TimeseriesHeader().size() + 1);
+}
+
 RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOutput& out) {
-  ScenarioRun run(sc, engine);
-  EnsureDirectory(out.out_dir);
-  AtomicFile csv(out.out_dir + "/timeseries.csv");
-  csv.stream() << TimeseriesHeader() << '\n';
-
+  // first: a signal during the set-up ends the run at its first step instead of killing it
   ScopedInterruptHandler interrupt_handler;
-  const bool bar = out.progress && isatty(STDERR_FILENO);
+  ScenarioRun run(sc, engine);
+  const long every = SampleEvery(sc);
+  const double csv_estimate = EstimatedCsvBytes(run.total_steps(), every);
+  if (csv_estimate > kMaxCsvBytes && !out.allow_large_output) {
+    throw InputError(sc.path, "simulation.duration, output.sample_interval",
+                     "the run would write up to " + Mib(csv_estimate) + " of timeseries.csv (" +
+                         std::to_string(static_cast<long long>(csv_estimate / kMaxRowBytes)) +
+                         " rows of up to " + std::to_string(static_cast<int>(kMaxRowBytes)) +
+                         " bytes), above the limit of " + Mib(kMaxCsvBytes),
+                     "a shorter duration or a longer sample_interval, or --allow-large-output");
+  }
 
+  RunResult r;
+  OutputFolder folder(out.out_dir);
+  const char* names[] = {kCsv, kSummary, kPartialCsv, kPartialSummary};
+  std::string occupied;
+  for (const char* name : names) {
+    const std::string path = folder.Path(name);
+    for (const std::string& p : RemoveStaleTemps(path)) {
+      r.notes.push_back("removed " + p + ", a temporary file left by a run that was killed");
+    }
+    // a link, a folder or a device in place of a result is refused (InputError)
+    if (CheckOutputTarget(path, WriteThrough::kRefuse) == TargetKind::kRegular) {
+      occupied += (occupied.empty() ? "" : ", ") + std::string(name);
+    }
+  }
+  if (!occupied.empty() && !out.overwrite) {
+    throw InputError(out.out_dir, "", "holds the results of an earlier run (" + occupied + ")",
+                     "a new or empty folder, or --overwrite to replace them; complete results are "
+                     "kept if the new run fails");
+  }
+  // complete results of an earlier run: kept if this run fails
+  const bool keep = (IsRegular(folder.Path(kCsv)) || IsRegular(folder.Path(kSummary))) &&
+                    !RecordsFailedRun(folder.Path(kSummary));
+
+  AtomicFile csv(folder.Path(kCsv), WriteThrough::kRefuse);
+  csv.Write(TimeseriesHeader() + "\n");
+  std::ostringstream row;
+  auto write_row = [&](const Sample& s) {
+    row.str(std::string());
+    WriteRow(row, s);
+    csv.Write(row.str());
+  };
+
+  const bool bar = out.progress && isatty(STDERR_FILENO);
   RunMetrics metrics;
-  const long every = std::max(1L, std::lround(sc.sample_interval / sc.dt));
   std::string status = "completed";
   std::string error;
   double fail_time = NAN;
@@ -34,13 +123,13 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
     while (!run.done()) {
       if (InterruptRequested()) {
         status = "interrupted";
-        error = "interrupted by a signal at t = " + std::to_string(run.time()) + " s";
+        error = std::string(InterruptMessage()) + " at t = " + std::to_string(run.time()) + " s";
         break;
       }
       const long k = run.steps_taken();
       const Sample s = run.Step();
       metrics.Add(s);
-      if (k % every == 0) WriteRow(csv.stream(), s);
+      if (k % every == 0) write_row(s);
       if (bar) {
         const int pct = static_cast<int>(100 * run.steps_taken() / std::max(1L, run.total_steps()));
         if (pct != last_pct) {
@@ -53,20 +142,41 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
     if (status == "completed") {
       const Sample s = run.FinalSample();
       metrics.Add(s);
-      WriteRow(csv.stream(), s);
+      write_row(s);
     }
   } catch (const DivergenceError& e) {
     status = "diverged";
     error = e.what();
     fail_time = e.time;
+  } catch (const OutputError& e) {
+    status = "write_error";
+    error = std::string(e.what()) + " (at t = " + std::to_string(run.time()) +
+            " s; the rows before it are kept)";
   }
   if (bar) std::fprintf(stderr, "\n");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  RunResult r;
+  // the CSV finished first, so the summary can record its size and checksum; an error here (the
+  // last rows, fsync) is a write error of the run too
+  bool csv_usable = true;
+  try {
+    csv.Finish();
+  } catch (const OutputError&) {
+    csv_usable = false;  // csv.failed(): the status below says so
+  }
+  if (csv.failed() && status != "write_error") {
+    status = "write_error";
+    error = csv.path() + ": could not be written (at the end of the run)";
+  }
+  // a failed run beside complete results: its own results go under the partial names
+  const bool partial = status != "completed" && keep;
+  const std::string csv_path = folder.Path(partial ? kPartialCsv : kCsv);
+  const std::string summary_path = folder.Path(partial ? kPartialSummary : kSummary);
+
   r.completed = status == "completed";
   r.summary = metrics.ToJson();
   r.summary["scenario"] = sc.path;
+  r.summary["scenario_name"] = sc.name;
   r.summary["engine"] = run.engine_name();
   r.summary["dt_s"] = sc.dt;
   r.summary["duration_s"] = sc.duration;
@@ -82,11 +192,71 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   }
   r.summary["wall_time_s"] = wall;
   r.summary["real_time_factor"] = wall > 0 ? run.time() / wall : 0.0;
-  // the rows so far stay in the CSV whatever the outcome; summary.json says how the run ended
-  csv.Commit();
-  AtomicFile js(out.out_dir + "/summary.json");
-  js.stream() << r.summary.dump(2) << '\n';
-  js.Commit();
+  // what the summary belongs to: a reader checks the CSV's size and SHA-256 against these
+  if (csv_usable) {
+    r.summary["timeseries_file"] = std::filesystem::path(csv_path).filename().string();
+    r.summary["timeseries_rows"] = csv.writes() > 0 ? csv.writes() - 1 : 0;
+    r.summary["timeseries_bytes"] = csv.bytes();
+    r.summary["timeseries_sha256"] = csv.sha256();
+  } else {
+    r.summary["timeseries_file"] = nullptr;
+  }
+
+  std::unique_ptr<AtomicFile> js;
+  try {
+    js = std::make_unique<AtomicFile>(summary_path, WriteThrough::kRefuse);
+    js->Write(r.summary.dump(2) + "\n");
+    js->Finish();
+  } catch (const OutputError& e) {
+    r.errors.push_back(e.what());
+    js.reset();
+  }
+
+  // commit: the CSV, then its summary; never one run's CSV beside another's summary
+  bool csv_committed = false;
+  if (csv_usable) {
+    try {
+      csv.CommitAs(csv_path);
+      csv_committed = true;
+      r.csv_path = csv_path;
+    } catch (const OutputError& e) {
+      r.errors.push_back(e.what());
+    }
+  } else if (IsRegular(csv_path)) {
+    // this run has no CSV: an earlier one at that name is not left beside this run's summary
+    std::remove(csv_path.c_str());
+  }
+  if (js && (csv_committed || !csv_usable)) {
+    try {
+      js->CommitAs(summary_path);
+      r.summary_path = summary_path;
+    } catch (const OutputError& e) {
+      r.errors.push_back(e.what());
+    }
+  }
+  if (csv_committed && r.summary_path.empty() && IsRegular(summary_path)) {
+    std::remove(summary_path.c_str());
+    r.notes.push_back("removed " + summary_path + ": it described an earlier run's " + csv_path);
+  }
+  if (partial) {
+    r.notes.push_back(out.out_dir + " holds the complete results of an earlier run: kept; this " +
+                      "run's results are in " + csv_path + " and " + summary_path);
+  } else {
+    for (const char* name : {kPartialCsv, kPartialSummary}) {
+      const std::string p = folder.Path(name);
+      if (IsRegular(p) && std::remove(p.c_str()) == 0) {
+        r.notes.push_back("removed " + p + ", the partial result of an earlier run");
+      }
+    }
+  }
+
+  if (status == "write_error" || !r.errors.empty()) {
+    r.exit_code = 5;
+  } else if (status == "interrupted") {
+    r.exit_code = 4;
+  } else if (status == "diverged") {
+    r.exit_code = 3;
+  }
   return r;
 }
 
