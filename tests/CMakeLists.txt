@@ -30,6 +30,10 @@ stratosat_test(control/sail_yaw_reference_test stratosat_control)
 stratosat_test(control/yaw_control_test stratosat_control)
 
 stratosat_test(io/scenario_test stratosat_sim)
+stratosat_test(io/atomic_file_test stratosat_io)
+stratosat_test(io/output_folder_test stratosat_io)
+stratosat_test(io/sha256_test stratosat_io)
+stratosat_test(io/path_component_test stratosat_sim)
 # every input under fuzz/regressions/ and fuzz/corpus/ through the fuzzer's own function
 stratosat_test(io/fuzz_regression_test stratosat_sim)
 target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/fuzz)

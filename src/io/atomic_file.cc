@@ -31,20 +31,28 @@ constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwx
 std::string Errno(int e) { return std::strerror(e); }
 
 // 6 random letters or digits: 62^6 = 5.7e10 names, drawn from a generator per thread seeded from
-// the system's entropy, the process, the thread and the clock
+// the system's entropy, the process, the thread and the clock; seeded again in a forked child,
+// which would otherwise draw its parent's names
+uint64_t Seed() {
+  uint64_t seed = static_cast<uint64_t>(getpid()) << 32;
+  seed ^= static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  seed ^= std::hash<std::thread::id>()(std::this_thread::get_id());
+  try {
+    std::random_device rd;
+    seed ^= (static_cast<uint64_t>(rd()) << 32) ^ rd();
+  } catch (const std::exception&) {
+    // no entropy source: the pid, thread and clock still make the names differ
+  }
+  return seed;
+}
+
 std::string RandomSuffix() {
-  thread_local std::mt19937_64 rng([] {
-    uint64_t seed = static_cast<uint64_t>(getpid()) << 32;
-    seed ^= static_cast<uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
-    seed ^= std::hash<std::thread::id>()(std::this_thread::get_id());
-    try {
-      std::random_device rd;
-      seed ^= (static_cast<uint64_t>(rd()) << 32) ^ rd();
-    } catch (const std::exception&) {
-      // no entropy source: the pid, thread and clock still make the names differ
-    }
-    return seed;
-  }());
+  thread_local std::mt19937_64 rng(Seed());
+  thread_local pid_t owner = getpid();
+  if (owner != getpid()) {
+    owner = getpid();
+    rng.seed(Seed());
+  }
   std::string s;
   for (size_t i = 0; i < kRandomChars; ++i) s += kAlphabet[rng() % (sizeof kAlphabet - 1)];
   return s;
