@@ -38,6 +38,8 @@ stratosat_test(io/path_component_test stratosat_sim)
 stratosat_test(io/fuzz_regression_test stratosat_sim)
 target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/fuzz)
 stratosat_test(sim/scenario_run_test stratosat_sim)
+stratosat_test(sim/interrupt_test stratosat_sim)
+stratosat_test(sim/run_scenario_test stratosat_sim)
 
 stratosat_test(render/render_test stratosat_render)
 # tools/plot_fig2.py, with a Python that has matplotlib (the pyenv python3 on PATH has none)
