@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,51 +38,112 @@ struct CliResult {
   std::string out, err;  // what it wrote to stdout and stderr
 };
 
-// runs `stratosat args...` in cwd, stdout and stderr captured in files of a separate temporary
-// folder (so cwd holds only what the program writes); when signal_to_send is not 0 it is sent once
-// `started()` holds (or after 60 s) and then `delay` has passed
-CliResult RunCli(const std::vector<std::string>& args, const fs::path& cwd, int signal_to_send = 0,
-                 const std::function<bool()>& started = {},
-                 std::chrono::milliseconds delay = std::chrono::milliseconds(500)) {
-  const fs::path capture = TempDir("cli_capture");
-  const std::string out_file = (capture / "stdout").string(),
-                    err_file = (capture / "stderr").string();
+// how the program is started, beyond its arguments
+struct CliEnv {
+  std::vector<std::string> env;            // NAME=value entries set (or replaced) for it
+  rlim_t file_size_limit = RLIM_INFINITY;  // ulimit -f [bytes]
+  bool own_process_group = false;  // it leads a process group; signals go to the whole group
+  std::string stdout_path;         // its standard output instead of a capture file
+};
+
+// a started program, its output captured in files of a separate temporary folder (so cwd holds
+// only what the program writes)
+struct CliProcess {
+  pid_t pid = -1;
+  fs::path capture;
+  bool group = false;
+};
+
+CliProcess StartCli(const std::vector<std::string>& args, const fs::path& cwd,
+                    const CliEnv& how = {}) {
+  CliProcess p;
+  p.capture = TempDir("cli_capture");
+  p.group = how.own_process_group;
+  const std::string out_file =
+                        how.stdout_path.empty() ? (p.capture / "stdout").string() : how.stdout_path,
+                    err_file = (p.capture / "stderr").string();
   std::vector<std::string> argv_s = {STRATOSAT_CLI};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // the environment: this process's, with how.env set
+  std::vector<std::string> env_s;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry = *e;
+    bool replaced = false;
+    for (const std::string& set : how.env) {
+      replaced |= entry.substr(0, entry.find('=') + 1) == set.substr(0, set.find('=') + 1);
+    }
+    if (!replaced) env_s.push_back(entry);
+  }
+  env_s.insert(env_s.end(), how.env.begin(), how.env.end());
+  std::vector<char*> envp;
+  for (auto& e : env_s) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
-  const pid_t pid = fork();
-  if (pid == 0) {
+  p.pid = fork();
+  if (p.pid == 0) {
     // child: only async-signal-safe calls until exec
     const int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(127);
-    execv(argv[0], argv.data());
+    if (how.own_process_group) setpgid(0, 0);
+    if (how.file_size_limit != RLIM_INFINITY) {
+      const rlimit lim = {how.file_size_limit, how.file_size_limit};
+      setrlimit(RLIMIT_FSIZE, &lim);
+    }
+    execve(argv[0], argv.data(), envp.data());
     _exit(127);
   }
+  // the group exists before the caller may signal it
+  if (how.own_process_group && p.pid > 0) setpgid(p.pid, p.pid);
+  return p;
+}
+
+// sig to the program (to its whole process group when it leads one)
+void SignalCli(const CliProcess& p, int sig) { kill(p.group ? -p.pid : p.pid, sig); }
+
+CliResult WaitCli(const CliProcess& p) {
   CliResult r;
-  if (pid < 0) return r;
-  if (signal_to_send != 0) {
-    // wait (at most 60 s) for the run to start, then interrupt it
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    int status = 0;
-    while (!started() && std::chrono::steady_clock::now() < give_up &&
-           waitpid(pid, &status, WNOHANG) == 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    std::this_thread::sleep_for(delay);
-    kill(pid, signal_to_send);
-  }
+  if (p.pid < 0) return r;
   int status = 0;
-  waitpid(pid, &status, 0);
+  waitpid(p.pid, &status, 0);
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.term_signal = WTERMSIG(status);
-  r.out = ReadText(out_file);
-  r.err = ReadText(err_file);
-  fs::remove_all(capture);
+  r.out = ReadText((p.capture / "stdout").string());
+  r.err = ReadText((p.capture / "stderr").string());
+  fs::remove_all(p.capture);
   return r;
+}
+
+// waits (at most 60 s) until started() holds or the program ends
+void WaitUntil(const CliProcess& p, const std::function<bool()>& started) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto running = [&] {
+    siginfo_t info = {};
+    // WNOWAIT: looked at, not reaped (WaitCli reaps it)
+    return waitid(P_PID, static_cast<id_t>(p.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+           info.si_pid == 0;
+  };
+  while (!started() && std::chrono::steady_clock::now() < give_up && running()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// runs `stratosat args...` in cwd; when signal_to_send is not 0 it is sent once `started()` holds
+// (or after 60 s) and then `delay` has passed
+CliResult RunCli(const std::vector<std::string>& args, const fs::path& cwd, int signal_to_send = 0,
+                 const std::function<bool()>& started = {},
+                 std::chrono::milliseconds delay = std::chrono::milliseconds(500),
+                 const CliEnv& how = {}) {
+  const CliProcess p = StartCli(args, cwd, how);
+  if (p.pid > 0 && signal_to_send != 0) {
+    WaitUntil(p, started);
+    std::this_thread::sleep_for(delay);
+    SignalCli(p, signal_to_send);
+  }
+  return WaitCli(p);
 }
 
 // every file and folder below dir (relative paths), to see what a failed run left behind
@@ -141,6 +203,7 @@ std::string ScenarioWithMjcf(const fs::path& dir, const std::string& mjcf) {
 struct Invocation {
   std::vector<std::string> args;
   std::vector<std::string> expect;  // substrings stderr must hold
+  CliEnv how = {};                  // how the program is started
 };
 
 struct CliCase {
@@ -151,6 +214,17 @@ struct CliCase {
 
 std::vector<std::string> RunArgs(const std::string& scenario, const fs::path& dir) {
   return {"run", scenario, "--no-progress", "--out", (dir / "out").string()};
+}
+
+// `render` of the 10 s scenario into dir/v.mp4 at 160x120 with extra arguments
+Invocation RenderCase(const fs::path& d, const std::vector<std::string>& extra,
+                      const std::vector<std::string>& expect) {
+  std::vector<std::string> args = {"render",       WriteScenario(d, ShortScenario()),
+                                   "--out",        (d / "v.mp4").string(),
+                                   "--size",       "160x120",
+                                   "--no-progress"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return Invocation{args, expect};
 }
 
 const std::vector<CliCase>& Cases() {
@@ -299,6 +373,233 @@ const std::vector<CliCase>& Cases() {
          return Invocation{{"validate", "--params", p, "--out", (d / "out").string()},
                            {p, "cannot open file"}};
        }},
+      // ---- output paths (issue 8, section 1): refused before anything is written ----
+      {"run_out_holds_results",
+       [](const fs::path& d) {
+         fs::create_directory(d / "res");
+         Write(d / "res" / "timeseries.csv", "an earlier run's\n");
+         Write(d / "res" / "summary.json", "{}\n");
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+              (d / "res").string()},
+             {(d / "res").string(), "holds the results of an earlier run", "--overwrite"}};
+       }},
+      {"run_out_csv_is_a_symlink",
+       [](const fs::path& d) {
+         fs::create_directory(d / "res");
+         Write(d / "mine.csv", "the user's own file\n");
+         fs::create_symlink(d / "mine.csv", d / "res" / "timeseries.csv");
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+                            (d / "res").string(), "--overwrite"},
+                           {(d / "res" / "timeseries.csv").string(), "is a symbolic link"}};
+       }},
+      {"run_out_summary_is_a_folder",
+       [](const fs::path& d) {
+         fs::create_directories(d / "res" / "summary.json");
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+                            (d / "res").string(), "--overwrite"},
+                           {(d / "res" / "summary.json").string(), "is a folder"}};
+       }},
+      {"run_out_is_a_file",
+       [](const fs::path& d) {
+         Write(d / "afile", "a regular file\n");
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+              (d / "afile").string()},
+             {(d / "afile").string(), "cannot create output folder", "a file of that name exists"}};
+       }},
+      {"run_out_not_writable",
+       [](const fs::path& d) {
+         // sysfs: nobody, root included, creates a file there
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", "/sys/kernel"},
+             {"/sys/kernel", "the output folder is not writable"}};
+       }},
+      {"run_output_too_large",
+       [](const fs::path& d) {
+         // 1e7 s at a row per 0.1 s: 1e8 rows
+         std::string text = Replace(ShortScenario(), "duration = 10.0", "duration = 10000000.0");
+         text = Replace(text, "sample_interval = 1.0", "sample_interval = 0.1");
+         const std::string s = WriteScenario(d, text);
+         return Invocation{RunArgs(s, d),
+                           {s, "up to 59605 MiB of timeseries.csv", "above the limit of 2048 MiB",
+                            "--allow-large-output"}};
+       }},
+      {"scenario_name_climbs_out",
+       [](const fs::path& d) {
+         const std::string text =
+             Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"../escape\"");
+         const std::string s = WriteScenario(d, text);
+         return Invocation{{"run", s, "--no-progress"},
+                           {s, "scenario.name (" + LineOf(text, "name = ") + ")", "contains '/'",
+                            "accepted: one folder name"}};
+       }},
+      {"scenario_name_dot_dot",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"..\""));
+         return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "not a folder name"}};
+       }},
+      {"scenario_name_empty",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"\""));
+         return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "is empty"}};
+       }},
+      {"scenario_name_control_character",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"a\\nb\""));
+         return Invocation{{"run", s, "--no-progress"},
+                           {s, "scenario.name", "control character 0x0a"}};
+       }},
+      {"scenario_name_backslash",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = 'a\\b'"));
+         return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "contains '\\'"}};
+       }},
+      {"validate_out_symlink",
+       [](const fs::path& d) {
+         Write(d / "mine.json", "the user's\n");
+         fs::create_symlink(d / "mine.json", d / "link.json");
+         return Invocation{{"validate", "--out", (d / "link.json").string()},
+                           {(d / "link.json").string(), "is a symbolic link"}};
+       }},
+      {"validate_out_folder",
+       [](const fs::path& d) {
+         return Invocation{{"validate", "--out", d.string()}, {d.string(), "is a folder"}};
+       }},
+      {"validate_out_missing_folder",
+       [](const fs::path& d) {
+         const std::string out = (d / "no" / "v.json").string();
+         return Invocation{{"validate", "--out", out},
+                           {out, "the folder " + (d / "no").string() + " does not exist"}};
+       }},
+      {"export_out_symlink",
+       [](const fs::path& d) {
+         Write(d / "mine.xml", "the user's\n");
+         fs::create_symlink(d / "mine.xml", d / "link.xml");
+         return Invocation{{"export-mjcf", "--out", (d / "link.xml").string()},
+                           {(d / "link.xml").string(), "is a symbolic link"}};
+       }},
+      {"export_out_dangling_symlink",
+       [](const fs::path& d) {
+         fs::create_symlink(d / "nothing.xml", d / "link.xml");
+         return Invocation{{"export-mjcf", "--out", (d / "link.xml").string()},
+                           {(d / "link.xml").string(), "is a symbolic link"}};
+       }},
+      {"export_out_trailing_slash",
+       [](const fs::path& d) {
+         const std::string out = (d / "new").string() + "/";
+         return Invocation{{"export-mjcf", "--out", out}, {out, "names a folder, not a file"}};
+       }},
+      {"export_out_under_a_file",
+       [](const fs::path& d) {
+         Write(d / "afile", "x\n");
+         const std::string out = (d / "afile" / "m.xml").string();
+         return Invocation{{"export-mjcf", "--out", out},
+                           {out, (d / "afile").string() + " is not a folder"}};
+       }},
+      {"export_out_fifo_without_reader",
+       [](const fs::path& d) {
+         mkfifo((d / "pipe").c_str(), 0644);
+         return Invocation{{"export-mjcf", "--out", (d / "pipe").string()},
+                           {(d / "pipe").string(), "is a FIFO that no program reads"}};
+       }},
+      {"export_out_not_writable",
+       [](const fs::path&) {
+         return Invocation{{"export-mjcf", "--out", "/sys/kernel/m.xml"},
+                           {"/sys/kernel/m.xml", "the folder /sys/kernel is not writable"}};
+       }},
+      // ---- render: every check before the first frame (issue 8, section 2) ----
+      {"render_fps_zero",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--fps", "0"}, {"--fps", "out of range"});
+       }},
+      {"render_fps_negative",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--fps", "-30"}, {"--fps", "1 <= fps"});
+       }},
+      {"render_fps_nan",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--fps", "nan"}, {"--fps", "nan"});
+       }},
+      {"render_fps_too_high",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--fps", "1e9"}, {"--fps", "<= 240"});
+       }},
+      {"render_speed_zero",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--speed", "0"}, {"--speed", "out of range: 0"});
+       }},
+      {"render_speed_negative",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--speed", "-250"}, {"--speed", "0 < speed"});
+       }},
+      {"render_speed_infinite",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--speed", "inf"}, {"--speed", "inf"});
+       }},
+      {"render_speed_huge",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--speed", "1e300"}, {"--speed", "<= 1e9"});
+       }},
+      {"render_too_many_frames",
+       [](const fs::path& d) {
+         // 10 s at 1e-5 simulated s per video s, 30 fps: 3e7 frames
+         return RenderCase(d, {"--speed", "1e-5"},
+                           {"--speed", "3e+07 frames", "above the limit of 100000 frames",
+                            "--allow-large-output"});
+       }},
+      {"render_frame_count_overflows",
+       [](const fs::path& d) {
+         // 3e302 frames: more than an int holds, with or without the flag
+         return RenderCase(d, {"--speed", "1e-300", "--allow-large-output"},
+                           {"--speed", "more than can be rendered"});
+       }},
+      {"render_size_overflows",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {"--size", "\"99999999999x720\" is not a frame size"});
+         inv.args[5] = "99999999999x720";
+         return inv;
+       }},
+      {"render_out_folder",
+       [](const fs::path& d) {
+         fs::create_directory(d / "v.mp4");
+         return RenderCase(d, {}, {(d / "v.mp4").string(), "is a folder"});
+       }},
+      {"render_out_missing_folder",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {});
+         inv.args[3] = (d / "no" / "v.mp4").string();
+         inv.expect = {inv.args[3], "the folder " + (d / "no").string() + " does not exist"};
+         return inv;
+       }},
+      {"render_out_symlink",
+       [](const fs::path& d) {
+         Write(d / "mine.mp4", "the user's\n");
+         fs::create_symlink(d / "mine.mp4", d / "v.mp4");
+         return RenderCase(d, {}, {(d / "v.mp4").string(), "is a symbolic link"});
+       }},
+      {"render_out_device",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {"/dev/null", "is a character device, not a regular file"});
+         inv.args[3] = "/dev/null";
+         return inv;
+       }},
+      {"render_out_not_writable",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {"the folder /sys/kernel is not writable"});
+         inv.args[3] = "/sys/kernel/v.mp4";
+         return inv;
+       }},
+      {"render_without_ffmpeg",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {"ffmpeg", "not found on PATH", "apt-get install ffmpeg"});
+         inv.how.env = {"PATH=/nonexistent_stratosat_test"};
+         return inv;
+       }},
   };
   return cases;
 }
@@ -313,7 +614,7 @@ TEST_P(CliBadInput, ExitCode2ClearMessageNoOutput) {
   const fs::path dir = TempDir("cli_bad");
   const Invocation inv = c.setup(dir);
   const std::set<std::string> before = Tree(dir);
-  const CliResult r = RunCli(inv.args, dir);
+  const CliResult r = RunCli(inv.args, dir, 0, {}, std::chrono::milliseconds(0), inv.how);
   std::cout << "[" << c.name << "] " << r.err;
   EXPECT_EQ(r.exit_code, 2) << r.err;
   for (const std::string& want : inv.expect) {
@@ -412,6 +713,237 @@ void CheckInterrupted(int sig) {
 TEST(CliTest, SigintEndsRunCleanly) { CheckInterrupted(SIGINT); }
 
 TEST(CliTest, SigtermEndsRunCleanly) { CheckInterrupted(SIGTERM); }
+
+TEST(CliTest, SighupEndsRunCleanly) { CheckInterrupted(SIGHUP); }
+
+nlohmann::json ReadJson(const fs::path& file) {
+  return nlohmann::json::parse(ReadText(file.string()));
+}
+
+std::set<std::string> Entries(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+bool HaveProgram(const std::string& name) {
+  return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+// the first 64 characters `sha256sum file` prints (coreutils: an implementation independent of ours)
+std::string Sha256sum(const fs::path& file) {
+  FILE* p = popen(("sha256sum '" + file.string() + "'").c_str(), "r");
+  char buf[128] = {};
+  const bool got = p && std::fgets(buf, sizeof buf, p) != nullptr;
+  if (p) pclose(p);
+  return got ? std::string(buf).substr(0, 64) : "";
+}
+
+TEST(CliTest, SummaryDescribesItsCsv) {
+  if (!HaveProgram("sha256sum")) GTEST_SKIP() << "sha256sum not installed";
+  const fs::path dir = TempDir("cli_pair");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path csv = dir / "out" / "timeseries.csv";
+  const nlohmann::json j = ReadJson(dir / "out" / "summary.json");
+  EXPECT_EQ(j["timeseries_sha256"], Sha256sum(csv));
+  EXPECT_EQ(j["timeseries_bytes"].get<uintmax_t>(), fs::file_size(csv));
+  const std::string text = ReadText(csv.string());
+  EXPECT_EQ(j["timeseries_rows"].get<long>(), std::count(text.begin(), text.end(), '\n') - 1);
+  EXPECT_EQ(j["timeseries_file"], "timeseries.csv");
+  EXPECT_EQ(j["scenario"], s);
+  EXPECT_EQ(j["scenario_name"], "paper_orbit_change");
+  EXPECT_EQ(j["engine"], "mujoco");
+  // stdout holds the same summary
+  EXPECT_EQ(nlohmann::json::parse(r.out), j);
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, RerunIsRefusedUnlessOverwriteAndAFailedRerunKeepsCompleteResults) {
+  const fs::path dir = TempDir("cli_rerun");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  ASSERT_EQ(RunCli(RunArgs(s, dir), dir).exit_code, 0);
+  const fs::path out = dir / "out";
+  const std::string csv = ReadText((out / "timeseries.csv").string()),
+                    js = ReadText((out / "summary.json").string());
+  // a rerun without --overwrite: refused, nothing changed
+  CliResult r = RunCli(RunArgs(s, dir), dir);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("holds the results of an earlier run"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadText((out / "timeseries.csv").string()), csv);
+  EXPECT_EQ(ReadText((out / "summary.json").string()), js);
+  // a diverging rerun with --overwrite (twice the buoyancy, commands_test.cc): exit 3, the
+  // complete results kept, its own beside them, and stderr says so
+  Write(dir / "params.toml", ParamsWith("B = \"balance\"", "B = 88000.0"));
+  const std::string diverging = WriteScenario(
+      dir, Replace(PaperScenarioText(), kParamsPath, (dir / "params.toml").string()), "d.toml");
+  auto args = RunArgs(diverging, dir);
+  args.push_back("--overwrite");
+  r = RunCli(args, dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(ReadText((out / "timeseries.csv").string()), csv);
+  EXPECT_EQ(ReadText((out / "summary.json").string()), js);
+  EXPECT_EQ(ReadJson(out / "summary.partial.json")["status"], "diverged");
+  EXPECT_NE(r.err.find("holds the complete results of an earlier run: kept"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find((out / "timeseries.partial.csv").string()), std::string::npos) << r.err;
+  // a completed rerun with --overwrite replaces the results and removes the partial ones
+  args = RunArgs(s, dir);
+  args.push_back("--overwrite");
+  r = RunCli(args, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, FileSizeLimitStopsTheRunWithExitCode5) {
+  // ulimit -f 100 kB: the paper's 10000 s (~5 MB of CSV) stops at the write that crosses it
+  const fs::path dir = TempDir("cli_fsize");
+  const std::string s = WriteScenario(dir, PaperScenarioText());
+  CliEnv how;
+  how.file_size_limit = 100000;
+  const CliResult r = RunCli(RunArgs(s, dir), dir, 0, {}, std::chrono::milliseconds(0), how);
+  EXPECT_EQ(r.term_signal, 0) << "killed by SIGXFSZ instead of reporting the error";
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("timeseries.csv: could not be written: File too large"), std::string::npos)
+      << r.err;
+  const fs::path out = dir / "out";
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  const nlohmann::json j = ReadJson(out / "summary.json");
+  EXPECT_EQ(j["status"], "write_error");
+  EXPECT_EQ(j["timeseries_bytes"].get<uintmax_t>(), fs::file_size(out / "timeseries.csv"));
+  EXPECT_LT(j["steps"].get<long>(), 5000);  // noticed at ~190 rows, not at the end (100000 steps)
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, DevicesAreWrittenThroughAndAFullOneIsExitCode5) {
+  struct stat before, after;
+  ASSERT_EQ(stat("/dev/null", &before), 0);
+  const fs::path dir = TempDir("cli_devices");
+  CliResult r = RunCli({"export-mjcf", "--out", "/dev/null"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(stat("/dev/null", &after), 0);
+  EXPECT_TRUE(S_ISCHR(after.st_mode));
+  EXPECT_EQ(before.st_rdev, after.st_rdev);
+  r = RunCli({"export-mjcf", "--out", "/dev/full"}, dir);
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("/dev/full: could not be written: No space left on device"),
+            std::string::npos)
+      << r.err;
+  // standard output on a full device: the MJCF is the output
+  CliEnv how;
+  how.stdout_path = "/dev/full";
+  r = RunCli({"export-mjcf"}, dir, 0, {}, std::chrono::milliseconds(0), how);
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find("standard output: could not be written"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(dir));
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, SecondRunIntoAFolderInUseIsRefusedNamingTheFirst) {
+  const fs::path dir = TempDir("cli_lock");
+  const fs::path out = dir / "out";
+  // the first: 1e6 s (minutes of work), interrupted once the second has been refused
+  const std::string long_run = WriteScenario(
+      dir, Replace(PaperScenarioText(), "duration = 10000.0", "duration = 1000000.0"), "l.toml");
+  const CliProcess first = StartCli(RunArgs(long_run, dir), dir);
+  WaitUntil(first, [&] { return fs::exists(out / ".stratosat.lock"); });
+  auto args = RunArgs(WriteScenario(dir, ShortScenario()), dir);
+  args.push_back("--overwrite");
+  const CliResult second = RunCli(args, dir);
+  EXPECT_EQ(second.exit_code, 2) << second.err;
+  EXPECT_NE(second.err.find(out.string() + ": another stratosat run (process " +
+                            std::to_string(first.pid) + ") is writing into this folder"),
+            std::string::npos)
+      << second.err;
+  SignalCli(first, SIGINT);
+  const CliResult r = WaitCli(first);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  // one run's pair: the first's
+  const nlohmann::json j = ReadJson(out / "summary.json");
+  EXPECT_EQ(j["scenario"], long_run);
+  EXPECT_EQ(j["timeseries_bytes"].get<uintmax_t>(), fs::file_size(out / "timeseries.csv"));
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, ScenarioNameCannotLeadOutOfTheOutFolder) {
+  const fs::path dir = TempDir("cli_escape");
+  fs::create_directory(dir / "work");
+  const std::string s = WriteScenario(
+      dir, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"../../escape\""));
+  const CliResult r = RunCli({"run", s, "--no-progress"}, dir / "work");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "escape"));
+  EXPECT_TRUE(fs::is_empty(dir / "work"));
+  fs::remove_all(dir);
+}
+
+// a render of the 10 s scenario at 1e-3 simulated s per video s (300000 frames, minutes of work)
+// stopped by sig, sent to the whole process group (as Ctrl-C does, ffmpeg included) or to the
+// program alone
+void CheckRenderInterrupted(int sig, bool group) {
+  if (!HaveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  SCOPED_TRACE(std::string(strsignal(sig)) + (group ? " to the process group" : " to the program"));
+  const fs::path dir = TempDir("cli_render_signal");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.own_process_group = group;
+  // a temporary video in the folder: ffmpeg runs and frames flow
+  const auto encoding = [&] {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().filename().string().rfind(".v.mp4.stratosat-tmp-", 0) == 0) return true;
+    }
+    return false;
+  };
+  const CliResult r = RunCli({"render", s, "--out", (dir / "v.mp4").string(), "--size", "160x120",
+                              "--speed", "0.001", "--allow-large-output", "--no-progress"},
+                             dir, sig, encoding, std::chrono::milliseconds(500), how);
+  EXPECT_EQ(r.term_signal, 0);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find(std::string("interrupted by ") + (sig == SIGINT    ? "SIGINT"
+                                                         : sig == SIGTERM ? "SIGTERM"
+                                                                          : "SIGHUP")),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("no video written"), std::string::npos) << r.err;
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});  // no video, no temporary
+  fs::remove_all(dir);
+}
+
+TEST(CliTest, RenderInterruptedThroughTheProcessGroup) { CheckRenderInterrupted(SIGINT, true); }
+
+TEST(CliTest, RenderTerminatedThroughTheProcessGroup) { CheckRenderInterrupted(SIGTERM, true); }
+
+TEST(CliTest, RenderHungUp) { CheckRenderInterrupted(SIGHUP, false); }
+
+TEST(CliTest, TwoRendersIntoOneFileBothGiveADecodableVideo) {
+  if (!HaveProgram("ffmpeg") || !HaveProgram("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe missing";
+  const fs::path dir = TempDir("cli_two_renders");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  // 10 s at 1 simulated s per video s and 10 fps: 100 frames
+  const std::vector<std::string> args = {
+      "render", s,       "--out", (dir / "v.mp4").string(), "--size", "160x120", "--speed",
+      "1",      "--fps", "10",    "--no-progress"};
+  const CliProcess a = StartCli(args, dir), b = StartCli(args, dir);
+  const CliResult ra = WaitCli(a), rb = WaitCli(b);
+  EXPECT_EQ(ra.exit_code, 0) << ra.err;
+  EXPECT_EQ(rb.exit_code, 0) << rb.err;
+  EXPECT_EQ(Entries(dir), (std::set<std::string>{"scenario.toml", "v.mp4"}));
+  FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                   "stream=nb_read_frames -of csv=p=0 '" +
+                   (dir / "v.mp4").string() + "'")
+                      .c_str(),
+                  "r");
+  char buf[64] = {};
+  ASSERT_NE(p, nullptr);
+  const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
+  pclose(p);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(std::atoi(buf), 100);
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace stratosat
