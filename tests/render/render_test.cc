@@ -4,13 +4,20 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "io/input_error.h"
+#include "io/output_error.h"
 #include "model/params.h"
 #include "mujoco/engine_sim.h"
 #include "mujoco/mjcf_builder.h"
@@ -248,20 +255,72 @@ TEST_F(RenderTest, EncodesShortMp4) {
   EXPECT_EQ(h, kH);
 }
 
+// SIGKILL to the ffmpeg processes whose last argument is path (found in /proc); their number
+int KillFfmpegWriting(const std::string& path) {
+  int killed = 0;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "cmdline", std::ios::binary);
+    std::vector<std::string> argv;
+    for (std::string a; std::getline(in, a, '\0');) argv.push_back(a);
+    if (argv.size() < 2 || argv.back() != path) continue;
+    if (fs::path(argv[0]).filename() != "ffmpeg") continue;
+    if (kill(std::stoi(pid), SIGKILL) == 0) ++killed;
+  }
+  return killed;
+}
+
+TEST_F(RenderTest, MissingFolderIsRefusedBeforeFfmpegStarts) {
+  const std::string dir = TempDir();
+  const std::string out = dir + "/no/such/folder/video.mp4";
+  try {
+    VideoEncoder enc(out, 64, 64, 30);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
 TEST_F(RenderTest, FailedEncodeLeavesNoFile) {
   if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
-  // ffmpeg cannot create a file in a folder that does not exist
-  const std::string out = TempDir() + "/no/such/folder/video.mp4";
+  // ffmpeg killed while encoding: the frames stop being accepted, nothing is left behind
+  const std::string dir = TempDir();
+  const std::string out = dir + "/video.mp4";
   std::vector<unsigned char> img(64 * 64 * 3, 128);
   EXPECT_THROW(
       {
         VideoEncoder enc(out, 64, 64, 30);
-        for (int i = 0; i < 200; ++i) enc.WriteFrame(img.data());
+        enc.WriteFrame(img.data());
+        // this encoder's ffmpeg only (its command line names the unique temporary file)
+        // (polled: the shell of popen may not have started it yet; 60 s at most)
+        int killed = 0;
+        for (int i = 0; i < 6000 && killed == 0; ++i) {
+          killed = KillFfmpegWriting(enc.temp_path());
+          if (killed == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        ASSERT_EQ(killed, 1);
+        for (int i = 0; i < 2000; ++i) enc.WriteFrame(img.data());
         enc.Close();
       },
-      std::runtime_error);
-  EXPECT_FALSE(fs::exists(out));
-  EXPECT_FALSE(fs::exists(fs::path(out).replace_extension(".tmp.mp4")));
+      OutputError);
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST_F(RenderTest, TwoEncodersOfOneFileUseTheirOwnTemporaryFiles) {
+  if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const std::string out = TempDir() + "/same.mp4";
+  VideoEncoder a(out, 64, 64, 30), b(out, 64, 64, 30);
+  EXPECT_NE(a.temp_path(), b.temp_path());
+  std::vector<unsigned char> img(64 * 64 * 3, 200);
+  for (int i = 0; i < 5; ++i) a.WriteFrame(img.data());
+  for (int i = 0; i < 7; ++i) b.WriteFrame(img.data());
+  a.Close();
+  b.Close();
+  int frames = 0, w = 0, h = 0;
+  ASSERT_TRUE(Probe(out, &frames, &w, &h));
+  EXPECT_EQ(frames, 7);  // the last one closed
 }
 
 TEST_F(RenderTest, EncoderRejectsOddSize) {
@@ -276,7 +335,7 @@ TEST_F(RenderTest, RenderRunSamplesSimulatedTime) {
   sim.SetState(PaperStart());
   sim.SetDelta(0.01);
   RenderOptions o;
-  o.out = TempDir() + "/sub/run.mp4";  // the folder is created
+  o.out = TempDir() + "/run.mp4";
   o.width = 320;
   o.height = 240;
   o.fps = 10;
@@ -303,12 +362,46 @@ TEST_F(RenderTest, RenderRunSamplesSimulatedTime) {
   EXPECT_EQ(h, 240);
 }
 
+TEST(RenderRunTest, FrameCount) {
+  RenderOptions o;
+  o.fps = 30;
+  o.speed = 250;
+  EXPECT_EQ(VideoFrameCount(10000, o), 1200);  // the paper's run in 40 s
+  EXPECT_EQ(VideoFrameCount(0, o), 1);         // at least the first frame
+  o.speed = 1e9;
+  EXPECT_EQ(VideoFrameCount(10000, o), 1);
+  // 1e7 s at 1 s per video s: 3e8 frames, refused without the flag, accepted with it
+  o.speed = 1;
+  EXPECT_THROW(VideoFrameCount(1e7, o), InputError);
+  o.allow_large_output = true;
+  EXPECT_EQ(VideoFrameCount(1e7, o), 300000000);
+  // never more than an int holds
+  o.speed = 1e-300;
+  EXPECT_THROW(VideoFrameCount(1e7, o), InputError);
+  o.speed = 250;
+  o.allow_large_output = false;
+  // 100000 frames exactly is accepted, one more is not
+  EXPECT_EQ(VideoFrameCount(100000 * 250.0 / 30, o), 100000);
+  EXPECT_THROW(VideoFrameCount(100001 * 250.0 / 30, o), InputError);
+  for (double fps : {0.0, -1.0, 0.5, 240.5, double(NAN), double(INFINITY)}) {
+    o.fps = fps;
+    EXPECT_THROW(VideoFrameCount(100, o), InputError) << fps;
+  }
+  o.fps = 30;
+  for (double speed : {0.0, -1.0, 1.1e9, double(NAN), double(INFINITY)}) {
+    o.speed = speed;
+    EXPECT_THROW(VideoFrameCount(100, o), InputError) << speed;
+  }
+}
+
 TEST(RenderRunTest, ParseSize) {
   int w = 0, h = 0;
   ParseSize("1280x720", &w, &h);
   EXPECT_EQ(w, 1280);
   EXPECT_EQ(h, 720);
-  for (const char* bad : {"1280", "1280x", "x720", "1281x720", "1280x720x3", "8x8", "1280*720"}) {
+  for (const char* bad : {"1280", "1280x", "x720", "1281x720", "1280x720x3", "8x8", "1280*720",
+                          "99999999999x720", "1280x99999999999", "+1280x720", " 1280x720",
+                          "1280x720 ", "-16x16", "0x0", "8194x720", "1280.0x720", ""}) {
     EXPECT_THROW(ParseSize(bad, &w, &h), std::runtime_error) << bad;
   }
 }
