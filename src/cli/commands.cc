@@ -41,22 +41,27 @@ void NoteRemoved(const std::vector<std::string>& removed) {
   }
 }
 
-// a file output: its checks before the work (AtomicFile), the text, then committed
+// a file output (validate --out, export-mjcf --out): checked before the work, by the rules of
+// io/atomic_file.h, with a temporary file created and removed at once (the folder is writable);
+// written at the end, so a signal during the work (validate takes seconds) leaves nothing behind
 class FileOutput {
  public:
-  explicit FileOutput(const std::string& path) {
+  explicit FileOutput(const std::string& path) : path_(path) {
     if (path.empty()) return;
-    file_ = std::make_unique<AtomicFile>(path);
-    NoteRemoved(file_->stale_removed());
+    if (CheckOutputTarget(path) != TargetKind::kDevice) {
+      TempFile probe(path);
+      NoteRemoved(probe.stale_removed());
+    }
   }
   void Commit(const std::string& text) {
-    if (!file_) return;
-    file_->Write(text);
-    file_->Commit();
+    if (path_.empty()) return;
+    AtomicFile file(path_);
+    file.Write(text);
+    file.Commit();
   }
 
  private:
-  std::unique_ptr<AtomicFile> file_;
+  std::string path_;
 };
 
 // a render stopped by SIGINT, SIGTERM or SIGHUP

@@ -81,9 +81,17 @@ std::string KindName(mode_t m) {
 // an error of creating a file in dir for target: the user's (exit 2) or the system's (exit 5)
 [[noreturn]] void ThrowCreateError(const std::string& target, const std::string& dir, int e) {
   switch (e) {
-    case ENOENT:
+    case ENOENT: {
+      struct stat st;
+      if (stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+        // the folder is there but takes no new file (procfs, sysfs)
+        throw InputError(target, "",
+                         "no file can be created in the folder " + dir + ": " + Errno(e),
+                         "a folder you can write to");
+      }
       throw InputError(target, "", "the folder " + dir + " does not exist",
                        "a path in an existing folder");
+    }
     case ENOTDIR:
       throw InputError(target, "", dir + " is not a folder", "a path in an existing folder");
     case EACCES:
