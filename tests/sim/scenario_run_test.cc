@@ -22,6 +22,7 @@ RunResult RunTo(const Scenario& sc, const std::string& engine, const std::filesy
   RunOutput out;
   out.out_dir = dir.string();
   out.progress = false;
+  out.overwrite = true;  // some tests run twice into one folder
   return RunScenario(sc, engine, out);
 }
 
