@@ -152,12 +152,12 @@ int RunRenderCommand(const RenderCommandOptions& o) {
   ro.style.title = sc.name;
   // every check before the first frame: options, output, ffmpeg
   VideoFrameCount(sc.duration, ro);
-  if (o.out.empty()) EnsureDirectory("out/" + sc.name);  // the default folder, as `run` makes it
-  CheckOutputTarget(ro.out, WriteThrough::kRefuse);
   if (FindProgram("ffmpeg").empty()) {
     throw InputError("ffmpeg", "", "the program was not found on PATH; it encodes the video",
                      "install it, e.g. `apt-get install ffmpeg`");
   }
+  if (o.out.empty()) EnsureDirectory("out/" + sc.name);  // the default folder, as `run` makes it
+  CheckOutputTarget(ro.out, WriteThrough::kRefuse);
   NoteRemoved(RemoveStaleTemps(ro.out));
   ScenarioRun run(sc, "mujoco");
   const Trajectory& traj = sc.trajectory;

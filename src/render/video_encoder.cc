@@ -1,5 +1,7 @@
 #include "render/video_encoder.h"
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +11,7 @@
 #include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "io/input_error.h"
 #include "io/output_error.h"
@@ -83,19 +86,53 @@ VideoEncoder::VideoEncoder(const std::string& out, int width, int height, double
   }
   tmp_ = std::make_unique<TempFile>(out);
   tmp_path_ = tmp_->path();
-  std::ostringstream cmd;
-  cmd.precision(17);
-  cmd << ShellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x"
-      << height << " -r " << fps
-      << " -i - -c:v libx264 -pix_fmt yuv420p -preset veryfast -crf 23 -movflags +faststart -f mp4 "
-      << ShellQuote(tmp_path_);
-  old_sigpipe_ = std::signal(SIGPIPE, SIG_IGN);
-  pipe_ = popen(cmd.str().c_str(), "w");
-  if (!pipe_) {
-    const int e = errno;
-    std::signal(SIGPIPE, old_sigpipe_);
+  // ffmpeg started directly (no shell), so its own exit is waited for: after an interruption it
+  // may still be finishing the file (+faststart reopens it by name) when the pipe breaks
+  std::ostringstream size, rate;
+  size << width << "x" << height;
+  rate.precision(17);
+  rate << fps;
+  std::vector<std::string> args = {
+      ffmpeg,  "-y",        "-loglevel",  "error",   "-f",       "rawvideo", "-pix_fmt",
+      "rgb24", "-s",        size.str(),   "-r",      rate.str(), "-i",       "-",
+      "-c:v",  "libx264",   "-pix_fmt",   "yuv420p", "-preset",  "veryfast", "-crf",
+      "23",    "-movflags", "+faststart", "-f",      "mp4",      tmp_path_};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int fds[2];
+  if (pipe2(fds, O_CLOEXEC) != 0) {
+    throw OutputError(out, "could not start ffmpeg: " + std::string(std::strerror(errno)));
+  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);  // clears close-on-exec
+  const int e = posix_spawn(&pid_, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[0]);
+  if (e != 0) {
+    close(fds[1]);
+    pid_ = -1;
     throw OutputError(out, "could not start ffmpeg: " + std::string(std::strerror(e)));
   }
+  old_sigpipe_ = std::signal(SIGPIPE, SIG_IGN);
+  pipe_ = fdopen(fds[1], "w");
+  if (!pipe_) {
+    close(fds[1]);
+    WaitForFfmpeg();
+    std::signal(SIGPIPE, old_sigpipe_);
+    throw OutputError(out, "could not start ffmpeg: " + std::string(std::strerror(errno)));
+  }
+}
+
+int VideoEncoder::WaitForFfmpeg() {
+  int status = -1;
+  if (pid_ > 0) {
+    while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  pid_ = -1;
+  return status;
 }
 
 VideoEncoder::~VideoEncoder() {
@@ -116,8 +153,9 @@ void VideoEncoder::WriteFrame(const unsigned char* rgb) {
 
 void VideoEncoder::Close() {
   if (!pipe_) return;
-  const int status = pclose(pipe_);
+  std::fclose(pipe_);  // a failed flush shows in ffmpeg's status (it got fewer frames)
   pipe_ = nullptr;
+  const int status = WaitForFfmpeg();
   std::signal(SIGPIPE, old_sigpipe_);
   if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     tmp_->Remove();
@@ -138,8 +176,9 @@ void VideoEncoder::Close() {
 }
 
 void VideoEncoder::Abort() {
-  if (pipe_) pclose(pipe_);
+  if (pipe_) std::fclose(pipe_);  // ffmpeg sees the end of its input, finishes and exits
   pipe_ = nullptr;
+  WaitForFfmpeg();
   std::signal(SIGPIPE, old_sigpipe_);
   tmp_->Remove();
 }

@@ -10,6 +10,8 @@
 #ifndef STRATOSAT_RENDER_VIDEO_ENCODER_H_
 #define STRATOSAT_RENDER_VIDEO_ENCODER_H_
 
+#include <sys/types.h>
+
 #include <csignal>
 #include <cstdio>
 #include <memory>
@@ -53,12 +55,14 @@ class VideoEncoder {
 
  private:
   void Abort();
+  int WaitForFfmpeg();  // its wait status (-1 when none)
 
   std::string out_, tmp_path_;
   std::unique_ptr<TempFile> tmp_;
   int width_, height_;
   int frames_ = 0;
-  FILE* pipe_ = nullptr;
+  FILE* pipe_ = nullptr;  // ffmpeg's standard input
+  pid_t pid_ = -1;        // ffmpeg
   // writing to a pipe whose reader died raises SIGPIPE: ignored while the encoder lives, so the
   // failure surfaces as a write error with ffmpeg's own message on stderr
   void (*old_sigpipe_)(int) = SIG_DFL;
