@@ -44,11 +44,17 @@ stratosat_test(control/controller_error_test stratosat_control)
 stratosat_test(control/controller_preconditions_test stratosat_control)
 
 stratosat_test(io/scenario_test stratosat_sim)
+stratosat_test(io/atomic_file_test stratosat_io)
+stratosat_test(io/output_folder_test stratosat_io)
+stratosat_test(io/sha256_test stratosat_io)
+stratosat_test(io/path_component_test stratosat_sim)
 # every input under fuzz/regressions/ and fuzz/corpus/ through the fuzzer's own function
 stratosat_test(io/fuzz_regression_test stratosat_sim)
 target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/fuzz)
 stratosat_test(sim/scenario_run_test ONE_PROCESS stratosat_sim)
 stratosat_test(sim/run_metrics_test stratosat_sim)
+stratosat_test(sim/interrupt_test stratosat_sim)
+stratosat_test(sim/run_scenario_test stratosat_sim)
 
 stratosat_test(render/render_test stratosat_render)
 # tools/plot_fig2.py, with a Python that has matplotlib (the pyenv python3 on PATH has none)
