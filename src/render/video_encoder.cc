@@ -18,23 +18,6 @@
 
 namespace stratosat {
 
-namespace {
-
-// single-quoted for /bin/sh: every ' becomes '\''
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
-}  // namespace
-
 std::string FindProgram(const std::string& name) {
   if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
   const char* path = std::getenv("PATH");
@@ -45,28 +28,6 @@ std::string FindProgram(const std::string& name) {
     if (access(p.c_str(), X_OK) == 0) return p;
   }
   return "";
-}
-
-void WriteImage(const std::string& path, const unsigned char* rgb, int width, int height,
-                int out_width, int out_height) {
-  const std::string ffmpeg = FindProgram("ffmpeg");
-  if (ffmpeg.empty()) throw std::runtime_error("the ffmpeg program was not found on PATH");
-  std::ostringstream cmd;
-  cmd << ShellQuote(ffmpeg) << " -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " << width << "x"
-      << height << " -i - -frames:v 1";
-  if (out_width > 0 && out_height > 0) {
-    cmd << " -vf scale=" << out_width << ":" << out_height << ":flags=area";
-  }
-  cmd << " " << ShellQuote(path);
-  void (*old)(int) = std::signal(SIGPIPE, SIG_IGN);
-  FILE* p = popen(cmd.str().c_str(), "w");
-  const size_t n = static_cast<size_t>(width) * height * 3;
-  const bool wrote = p && std::fwrite(rgb, 1, n, p) == n;
-  const int status = p ? pclose(p) : -1;
-  std::signal(SIGPIPE, old);
-  if (!wrote || status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("ffmpeg could not write the image " + path);
-  }
 }
 
 VideoEncoder::VideoEncoder(const std::string& out, int width, int height, double fps)

@@ -25,11 +25,6 @@ namespace stratosat {
 // path of an executable called name on PATH, or "" when there is none
 std::string FindProgram(const std::string& name);
 
-// writes one RGB image (rows from the top) to path (PNG or any format ffmpeg infers from the name),
-// scaled to out_width x out_height when those are positive; throws std::runtime_error on failure
-void WriteImage(const std::string& path, const unsigned char* rgb, int width, int height,
-                int out_width = 0, int out_height = 0);
-
 class VideoEncoder {
  public:
   // out: the .mp4 to write; width, height: frame size [pixels] (even, as yuv420p needs); fps: frame
