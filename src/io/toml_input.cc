@@ -1,6 +1,8 @@
 #include "io/toml_input.h"
 
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,11 +14,15 @@ namespace stratosat {
 
 namespace {
 
+// x with 10 significant digits, or in full (the shortest text that reads back as x) when 10 digits
+// would print another number: a value just outside a bound must not print as the bound itself
 std::string Num(double x) {
   std::ostringstream s;
   s.precision(10);
   s << x;
-  return s.str();
+  if (!std::isfinite(x) || std::strtod(s.str().c_str(), nullptr) == x) return s.str();
+  char buf[32];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
 }
 
 std::string TypeName(const toml::node& n) {
@@ -35,8 +41,12 @@ std::string TypeName(const toml::node& n) {
       return "a time";
     case toml::node_type::date_time:
       return "a date-time";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
     default:
-      return "not a number";
+      return "no value";
   }
 }
 

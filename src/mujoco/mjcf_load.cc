@@ -1,6 +1,9 @@
 #include "mujoco/mjcf_load.h"
 
+#include <climits>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 #include "io/input_error.h"
 
@@ -9,18 +12,41 @@ namespace stratosat {
 namespace {
 
 ModelPtr Checked(mjModel* m, const std::string& source, const char* err) {
-  if (!m) throw InputError(source, "", std::string("MuJoCo could not load the model: ") + err);
+  if (!m) {
+    // MuJoCo ends its message with a newline: the CLI adds its own
+    std::string msg = err;
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == '\r' || msg.back() == ' ')) {
+      msg.pop_back();
+    }
+    throw InputError(source, "", "MuJoCo could not load the model: " + msg);
+  }
   return ModelPtr(m);
 }
 
 }  // namespace
 
 ModelPtr LoadMjcfFile(const std::string& path) {
+  // MuJoCo would open a FIFO and wait for a writer forever, and read a device or a folder as an
+  // odd file: only regular files are passed on (a missing one gets MuJoCo's message)
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) throw InputError(path, "", "is a folder, not a file");
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw InputError(path, "", "is not a regular file", "an MJCF (XML) file");
+  }
   char err[1024] = "";
   return Checked(mj_loadXML(path.c_str(), nullptr, err, sizeof err), path, err);
 }
 
 ModelPtr LoadMjcfText(const std::string& xml, const std::string& source) {
+  // mj_makeEmptyFileVFS calls mju_error for a size <= 0 (an internal error, not the user's), and
+  // its size is an int
+  if (xml.empty()) {
+    throw InputError(source, "", "MuJoCo could not load the model: the MJCF text is empty");
+  }
+  if (xml.size() > static_cast<size_t>(INT_MAX)) {
+    throw InputError(source, "", "MuJoCo could not load the model: the MJCF text is too large");
+  }
   mjVFS vfs;
   mj_defaultVFS(&vfs);
   const char* name = "stratosat_generated.xml";

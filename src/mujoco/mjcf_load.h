@@ -22,6 +22,8 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // Compile the MJCF file at path / the MJCF text xml. Throw InputError(source, "", "MuJoCo could
 // not load the model: " + MuJoCo's message) when MuJoCo refuses it (source is path for a file).
+// A path that is a folder, a device or a FIFO is refused before MuJoCo opens it (InputError
+// "is a folder, not a file" / "is not a regular file"), and so is empty text.
 ModelPtr LoadMjcfFile(const std::string& path);
 ModelPtr LoadMjcfText(const std::string& xml, const std::string& source);
 
