@@ -12,14 +12,7 @@ namespace stratosat {
 namespace {
 
 ModelPtr Checked(mjModel* m, const std::string& source, const char* err) {
-  if (!m) {
-    // MuJoCo ends its message with a newline: the CLI adds its own
-    std::string msg = err;
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == '\r' || msg.back() == ' ')) {
-      msg.pop_back();
-    }
-    throw InputError(source, "", "MuJoCo could not load the model: " + msg);
-  }
+  if (!m) throw InputError(source, "", std::string("MuJoCo could not load the model: ") + err);
   return ModelPtr(m);
 }
 

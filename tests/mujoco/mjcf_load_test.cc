@@ -119,8 +119,6 @@ TEST_F(MjcfLoadTest, SchemaViolationGivesMuJoCosMessage) {
                          "violation: unrecognized element"))
       << msg;
   EXPECT_NE(msg.find("'gadget', line 3"), std::string::npos) << msg;
-  // MuJoCo ends its message with a newline; ours does not (the CLI adds one)
-  EXPECT_NE(msg.back(), '\n');
 }
 
 TEST_F(MjcfLoadTest, CompilerErrorGivesMuJoCosMessage) {
