@@ -35,10 +35,15 @@ target_link_libraries(stratosat_mujoco PUBLIC stratosat_model Eigen3::Eigen mujo
 add_library(stratosat_validation validation/validation.cc)
 target_link_libraries(stratosat_validation PUBLIC stratosat_mujoco stratosat_analytic)
 
-add_library(stratosat_sim io/scenario.cc sim/sample.cc sim/interrupt.cc sim/run_failure.cc
+# scenario files: io/ by concern, a library of its own because it needs the controller's
+# configuration and preconditions (the fuzzer links it alone)
+add_library(stratosat_scenario io/scenario.cc)
+target_link_libraries(stratosat_scenario PUBLIC stratosat_control)
+
+add_library(stratosat_sim sim/sample.cc sim/interrupt.cc sim/run_failure.cc
                           sim/scenario_run.cc
                           sim/run_scenario.cc sim/run_metrics.cc)
-target_link_libraries(stratosat_sim PUBLIC stratosat_control stratosat_mujoco
+target_link_libraries(stratosat_sim PUBLIC stratosat_scenario stratosat_control stratosat_mujoco
                                            nlohmann_json::nlohmann_json)
 
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
