@@ -45,6 +45,25 @@ std::string Resolve(const std::string& base_dir, const std::string& rel) {
   return (std::filesystem::path(base_dir) / p).lexically_normal().string();
 }
 
+// scenario.KEY: a file path, resolved against base_dir, naming a regular file that can be read.
+// what: the start of the message ("no MJCF file at"), followed by the path and the reason
+std::string FilePath(const TomlInput& in, const std::string& base_dir, const char* key,
+                     const std::string& what, const std::string& accepted) {
+  const std::string full = std::string("scenario.") + key;
+  const std::string rel = in.String("scenario", key);
+  const std::string line = TomlInput::Line(*in.Node("scenario", key));
+  // a NUL ends the name the system sees: "params.toml\u0000x" would read params.toml
+  if (rel.empty() || rel.find('\0') != std::string::npos) {
+    throw InputError(in.name(), full + line,
+                     rel.empty() ? "is empty" : "contains a NUL character (\\u0000)", accepted);
+  }
+  const std::string resolved = Resolve(base_dir, rel);
+  if (const std::string why = ReadableFileProblem(resolved); !why.empty()) {
+    throw InputError(in.name(), full + line, what + " " + resolved + ": " + why, accepted);
+  }
+  return resolved;
+}
+
 Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
   const std::string& path = in.name();
   in.RejectUnknown({
@@ -66,17 +85,16 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
     throw InputError(path, "scenario.name" + TomlInput::Line(*in.Node("scenario", "name")), why,
                      kPathComponentAccepted);
   }
-  s.params_path = Resolve(base_dir, in.String("scenario", "params"));
+  // free text, but text: a number or a table there is a mistake in the file
+  if (in.Has("scenario", "description")) in.String("scenario", "description");
+  // the files the scenario names are checked here, so that a missing, unreadable or special file
+  // is reported under the scenario's key; what is wrong inside them, by their own loaders
+  s.params_path = FilePath(in, base_dir, "params", "the parameter file",
+                           "a parameter file (TOML), relative to the scenario file");
   if (in.Has("scenario", "mjcf")) {
-    // checked here so the message names the scenario key; MuJoCo reports what is wrong inside it
-    s.mjcf_path = Resolve(base_dir, in.String("scenario", "mjcf"));
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(s.mjcf_path, ec)) {
-      throw InputError(path, "scenario.mjcf" + TomlInput::Line(*in.Node("scenario", "mjcf")),
-                       "no MJCF file at " + s.mjcf_path,
-                       "an MJCF file, relative to the scenario file; leave the key out to generate "
-                       "the MJCF from the parameters");
-    }
+    s.mjcf_path = FilePath(in, base_dir, "mjcf", "no MJCF file at",
+                           "an MJCF file, relative to the scenario file; leave the key out to "
+                           "generate the MJCF from the parameters");
   }
   s.params = LoadParams(s.params_path);
 
@@ -103,9 +121,16 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
   const std::string kind = in.Choice("trajectory", "kind", {"tanh", "constant"});
   s.trajectory.kind = kind == "tanh" ? Trajectory::Kind::kTanh : Trajectory::Kind::kConstant;
   s.trajectory.P_A = in.Number("trajectory", "P_A", -1e6, false, 1e6, "m");
-  if (s.trajectory.kind == Trajectory::Kind::kTanh) {
-    s.trajectory.P_B = in.Number("trajectory", "P_B", -1e6, false, 1e6, "m");
-    s.trajectory.t_s = in.Number("trajectory", "t_s", 0, true, 1e7, "s");
+  // P_B and t_s: required by "tanh"; with "constant" they are unused, but a value written there is
+  // still held to the same rules (a NaN or a string is a mistake in the file either way)
+  const bool tanh = s.trajectory.kind == Trajectory::Kind::kTanh;
+  if (tanh || in.Has("trajectory", "P_B")) {
+    const double P_B = in.Number("trajectory", "P_B", -1e6, false, 1e6, "m");
+    if (tanh) s.trajectory.P_B = P_B;
+  }
+  if (tanh || in.Has("trajectory", "t_s")) {
+    const double t_s = in.Number("trajectory", "t_s", 0, true, 1e7, "s");
+    if (tanh) s.trajectory.t_s = t_s;
   }
 
   s.duration = in.Number("simulation", "duration", 0, false, 1e7, "s");
@@ -127,32 +152,47 @@ Scenario FromInput(const TomlInput& in, const std::string& base_dir) {
 
   const std::string ckind = in.Choice("controller", "kind", {"hierarchical", "open_loop"});
   s.open_loop = ckind == "open_loop";
-  ControllerConfig& c = s.controller;
-  if (s.open_loop) {
-    s.open_loop_delta = in.Number("controller", "delta", -s.params.delta_max, false,
-                                  s.params.delta_max, "rad (rudder.delta_max)");
-  } else {
-    c.tether_relation = in.Choice("controller", "tether_relation", {"paper", "rod"}) == "paper"
-                            ? ControllerConfig::TetherRelation::kPaper
-                            : ControllerConfig::TetherRelation::kRod;
-    c.feedforward = in.Choice("controller", "feedforward", {"design_model", "none"}) == "none"
-                        ? ControllerConfig::Feedforward::kNone
-                        : ControllerConfig::Feedforward::kDesignModel;
-    // optional (default "paper"): the improved design model with the rudder's reaction
-    if (in.Has("controller", "sail_force_model")) {
-      c.sail_force_model =
-          in.Choice("controller", "sail_force_model", {"paper", "rudder_reaction"}) == "paper"
-              ? ControllerConfig::SailForceModel::kPaper
-              : ControllerConfig::SailForceModel::kRudderReaction;
-    }
-    // gains must be positive for the closed loops (5), (11), (18) to be stable
-    c.k_d1 = in.Number("controller", "k_d1", 0, true, 100, "1/s");
-    c.k_p1 = in.Number("controller", "k_p1", 0, true, 100, "1/s^2");
-    c.k_d2 = in.Number("controller", "k_d2", 0, true, 100, "1/s");
-    c.k_p2 = in.Number("controller", "k_p2", 0, true, 100, "1/s^2");
-    c.k_d3 = in.Number("controller", "k_d3", 0, true, 100, "1/s");
-    c.k_p3 = in.Number("controller", "k_p3", 0, true, 100, "1/s^2");
+  // every key is held to its rules when it is present; the keys of the other kind of controller
+  // are then read and dropped (open loop: the hierarchical options and gains; closed loop: delta)
+  const bool closed = !s.open_loop;
+  ControllerConfig read;  // what the file says, whichever controller runs
+  if (s.open_loop || in.Has("controller", "delta")) {
+    const double delta = in.Number("controller", "delta", -s.params.delta_max, false,
+                                   s.params.delta_max, "rad (rudder.delta_max)");
+    if (s.open_loop) s.open_loop_delta = delta;
   }
+  if (closed || in.Has("controller", "tether_relation")) {
+    read.tether_relation = in.Choice("controller", "tether_relation", {"paper", "rod"}) == "paper"
+                               ? ControllerConfig::TetherRelation::kPaper
+                               : ControllerConfig::TetherRelation::kRod;
+  }
+  if (closed || in.Has("controller", "feedforward")) {
+    read.feedforward = in.Choice("controller", "feedforward", {"design_model", "none"}) == "none"
+                           ? ControllerConfig::Feedforward::kNone
+                           : ControllerConfig::Feedforward::kDesignModel;
+  }
+  // optional (default "paper"): the improved design model with the rudder's reaction
+  if (in.Has("controller", "sail_force_model")) {
+    read.sail_force_model =
+        in.Choice("controller", "sail_force_model", {"paper", "rudder_reaction"}) == "paper"
+            ? ControllerConfig::SailForceModel::kPaper
+            : ControllerConfig::SailForceModel::kRudderReaction;
+  }
+  // gains must be positive for the closed loops (5), (11), (18) to be stable
+  const struct {
+    const char* key;
+    double ControllerConfig::*field;
+    const char* unit;
+  } gains[6] = {
+      {"k_d1", &ControllerConfig::k_d1, "1/s"}, {"k_p1", &ControllerConfig::k_p1, "1/s^2"},
+      {"k_d2", &ControllerConfig::k_d2, "1/s"}, {"k_p2", &ControllerConfig::k_p2, "1/s^2"},
+      {"k_d3", &ControllerConfig::k_d3, "1/s"}, {"k_p3", &ControllerConfig::k_p3, "1/s^2"}};
+  for (const auto& g : gains) {
+    if (closed || in.Has("controller", g.key)) {
+      read.*(g.field) = in.Number("controller", g.key, 0, true, 100, g.unit);
+    }
+  }
+  if (closed) s.controller = read;
   s.sample_interval = in.Number("output", "sample_interval", 0, true, 1e6, "s");
   RequireWholeSteps(in, "output", "sample_interval", s.sample_interval, s.dt, 1);
 

@@ -1,6 +1,8 @@
 #include "io/toml_input.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,8 +37,12 @@ std::string TypeName(const toml::node& n) {
       return "a time";
     case toml::node_type::date_time:
       return "a date-time";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
     default:
-      return "not a number";
+      return "not a value";
   }
 }
 
@@ -63,17 +69,31 @@ TomlInput::TomlInput(const std::string& text, const std::string& name) : name_(n
   }
 }
 
-TomlInput TomlInput::FromFile(const std::string& path) {
+std::string ReadableFileProblem(const std::string& path) {
+  if (path.empty()) return "an empty file name";
+  if (path.find('\0') != std::string::npos) return "the file name contains a NUL character";
   // status with an error code: an over-long or otherwise odd path is an input error, not a crash;
-  // devices and pipes are refused (reading /dev/zero would never end)
+  // devices and pipes are refused (reading /dev/zero would never end, a FIFO blocks)
   std::error_code ec;
   const auto st = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(st)) throw InputError(path, "", "is a folder, not a file");
+  if (std::filesystem::is_directory(st)) return "is a folder, not a file";
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    throw InputError(path, "", "is not a regular file", "a TOML text file");
+    return "is not a regular file";
+  }
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (in) return "";
+  // the system's reason: missing, permission denied, a loop of symbolic links, a name too long
+  const int e = errno ? errno : ec.value();
+  return "cannot open file" + (e ? ": " + std::string(std::strerror(e)) : std::string());
+}
+
+TomlInput TomlInput::FromFile(const std::string& path) {
+  if (const std::string why = ReadableFileProblem(path); !why.empty()) {
+    throw InputError(path.empty() ? "\"\"" : path, "", why, "a readable TOML text file");
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file (missing or unreadable)");
+  if (!in) throw InputError(path, "", "cannot open file", "a readable TOML text file");
   std::stringstream buf;
   buf << in.rdbuf();
   if (in.bad()) throw InputError(path, "", "cannot read file");

@@ -47,6 +47,10 @@ class TomlInput {
   toml::table root_;
 };
 
+// "" when path names a regular file that can be opened for reading, else why not ("is a folder,
+// not a file", "is not a regular file", "cannot open file: <the system's reason>", ...)
+std::string ReadableFileProblem(const std::string& path);
+
 // "lo < key <= hi unit" or "lo <= key <= hi unit"
 std::string RangeText(const std::string& key, double lo, bool lo_open, double hi,
                       const std::string& unit);

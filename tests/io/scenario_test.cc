@@ -2,6 +2,7 @@
 #include "io/scenario.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <fstream>
@@ -151,6 +152,133 @@ INSTANTIATE_TEST_SUITE_P(
         DetailCase{"no_initial_airspeed_at_the_sail", "xd = 30.0 ", "xd = 5.0 ", "initial.xd",
                    "V_S = 0 m/s"}),
     [](const ::testing::TestParamInfo<DetailCase>& i) { return std::string(i.param.name); });
+
+// Keys of the other kind of controller or trajectory are not used, but a value written there is
+// held to the same rules: a NaN or a wrong type anywhere in the file is a mistake, never ignored.
+struct KeyCase {
+  const char* from;
+  const char* to;
+  const char* key;  // must appear in the message
+};
+
+TEST(ScenarioTest, UnusedKeysAreChecked) {
+  const auto dir = TempDir("scenario");
+  // closed loop: the open-loop delta
+  try {
+    LoadScenario(WriteScenario(dir, PaperScenarioText("delta = 0.0 ", "delta = nan ")));
+    ADD_FAILURE() << "delta = nan: no error in closed loop";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("controller.delta (line "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is NaN"), std::string::npos) << e.what();
+  }
+  // open loop: the hierarchical controller's options and gains
+  const KeyCase cases[] = {
+      {"k_d1 = 0.02", "k_d1 = nan", "controller.k_d1"},
+      {"k_p3 = 4.0", "k_p3 = -4.0", "controller.k_p3"},
+      {"tether_relation = \"paper\"", "tether_relation = \"bogus\"", "controller.tether_relation"},
+      {"feedforward = \"design_model\"", "feedforward = 1", "controller.feedforward"},
+      {"sail_force_model = \"paper\"", "sail_force_model = 2.0", "controller.sail_force_model"},
+  };
+  for (const auto& c : cases) {
+    std::string text = PaperScenarioText(c.from, c.to);
+    text.replace(text.find("kind = \"hierarchical\""), 22, "kind = \"open_loop\"");
+    try {
+      LoadScenario(WriteScenario(dir, text));
+      ADD_FAILURE() << c.to << ": no error in open loop";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.key), std::string::npos) << e.what();
+    }
+  }
+  // a constant trajectory: the maneuver's P_B and t_s
+  const KeyCase trajectory_cases[] = {
+      {"t_s = 10000.0", "t_s = nan", "trajectory.t_s"},
+      {"t_s = 10000.0", "t_s = -1.0", "trajectory.t_s"},
+      {"P_B = 0.0", "P_B = \"0\"", "trajectory.P_B"},
+  };
+  for (const auto& c : trajectory_cases) {
+    std::string text = PaperScenarioText(c.from, c.to);
+    text.replace(text.find("kind = \"tanh\""), 13, "kind = \"constant\"");
+    try {
+      LoadScenario(WriteScenario(dir, text));
+      ADD_FAILURE() << c.to << ": no error with a constant trajectory";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.key), std::string::npos) << e.what();
+    }
+  }
+  // and an unused key that is valid changes nothing: open loop keeps the default configuration
+  std::string text = PaperScenarioText("k_d1 = 0.02", "k_d1 = 0.5");
+  text.replace(text.find("kind = \"hierarchical\""), 22, "kind = \"open_loop\"");
+  const Scenario s = LoadScenario(WriteScenario(dir, text));
+  EXPECT_TRUE(s.open_loop);
+  EXPECT_EQ(s.controller.k_d1, ControllerConfig{}.k_d1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioTest, DescriptionMustBeText) {
+  const auto dir = TempDir("scenario");
+  const std::string text =
+      PaperScenarioText("name = \"paper_orbit_change\"", "name = \"p\"\ndescription = 3");
+  try {
+    LoadScenario(WriteScenario(dir, text));
+    FAIL() << "description = 3 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario.description (line "), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("is an integer, expected a string"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// the files a scenario names: every problem with the file itself is reported under the key
+// that names it, with the resolved path and the system's reason
+TEST(ScenarioTest, NamedFilesAreCheckedUnderTheirKey) {
+  const auto dir = TempDir("scenario");
+  const std::string params = std::string(STRATOSAT_MODELS_DIR) + "/params.toml";
+  std::filesystem::create_directory(dir / "folder");
+  std::filesystem::create_symlink(dir / "loop_a", dir / "loop_b");
+  std::filesystem::create_symlink(dir / "loop_b", dir / "loop_a");
+  ASSERT_EQ(mkfifo((dir / "fifo").c_str(), 0644), 0);
+  const struct {
+    const char* key;
+    std::string value;  // the TOML string's contents
+    std::string detail;
+  } cases[] = {
+      {"params", "", "is empty"},
+      // a NUL ends the name the system sees: this would read models/params.toml
+      {"params", params + "\\u0000garbage", "contains a NUL character"},
+      {"params", (dir / "missing.toml").string(), "No such file or directory"},
+      {"params", (dir / "folder").string(), "is a folder"},
+      {"params", (dir / "loop_a").string(), "Too many levels of symbolic links"},
+      {"params", (dir / "fifo").string(), "is not a regular file"},
+      {"mjcf", "", "is empty"},
+      {"mjcf", std::string(STRATOSAT_MODELS_DIR) + "/stratosat.xml\\u0000x",
+       "contains a NUL character"},
+      {"mjcf", (dir / "fifo").string(), "is not a regular file"},
+      {"mjcf", (dir / "loop_a").string(), "Too many levels of symbolic links"},
+  };
+  for (const auto& c : cases) {
+    const std::string line = std::string(c.key) + " = \"" + c.value + "\"";
+    std::string text = PaperScenarioText();
+    if (std::string(c.key) == "params") {
+      text.replace(text.find("params = \""), std::string("params = \"").size() + params.size() + 1,
+                   line);
+    } else {
+      text.replace(text.find("# mjcf = "), 9, line + " # ");
+    }
+    const std::string path = WriteScenario(dir, text);
+    try {
+      LoadScenario(path);
+      ADD_FAILURE() << line << ": no error";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(path + ": scenario." + c.key + " (line ", 0), 0u) << msg;
+      EXPECT_NE(msg.find(c.detail), std::string::npos) << msg;
+      EXPECT_NE(msg.find("(accepted: "), std::string::npos) << msg;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
 
 TEST(ScenarioTest, TimeGridToleranceAcceptsDecimalRounding) {
   // 0.3 / 0.1 = 2.9999999999999996 and 10000 / 0.1: whole within kWholeStepTolerance
