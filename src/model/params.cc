@@ -34,20 +34,29 @@ struct Spec {
 // V20). What the hierarchical controller needs beyond that (rho_S, C_SC, S_R, C_RC, x_OR != 0,
 // |V35 - V20| >= 1 m/s, ...) is checked with the scenario, which knows whether it runs in closed
 // loop (control/controller_preconditions.h).
+// Smallest masses [kg] and sail yaw inertia [kg m^2]: a milligram and 1e-9 kg m^2, far below any
+// design, set by what MuJoCo needs: its compiler refuses a moving body whose mass or inertia is
+// below mjMINVAL = 1e-15 (mjmodel.h), and the generated model (mjcf_builder.h) gives the balloon
+// m_B, the sail's yaw body 1e-9 kg out of m_S, the sail J_z, and the tether an axial inertia
+// m_T r^2 / 2 (r = 5 mm: 1.25e-11 kg m^2 at m_T = 1e-6 kg). Below them the parameter file would
+// load and the MuJoCo engine (and the output of `export-mjcf`) would not.
+constexpr double kMinMass = 1e-6;
+constexpr double kMinYawInertia = 1e-9;
+
 const std::vector<Spec>& Specs() {
   static const std::vector<Spec> specs = {
-      {"balloon", "m_B", "kg", 0, true, 1e6, &Params::m_B},
+      {"balloon", "m_B", "kg", kMinMass, false, 1e6, &Params::m_B},
       {"balloon", "m_added", "kg", 0, false, 1e6, &Params::m_added},
       {"balloon", "g_B", "m/s^2", 0, true, 20, &Params::g_B},
       {"balloon", "rho_B", "kg/m^3", 0, false, 1.5, &Params::rho_B},
       {"balloon", "S_B", "m^2", 0, true, 1e6, &Params::S_B},
       {"balloon", "C_Bx", "-", 0, false, 10, &Params::C_Bx},
-      {"tether", "m_T", "kg", 0, true, 1e5, &Params::m_T},
+      {"tether", "m_T", "kg", kMinMass, false, 1e5, &Params::m_T},
       {"tether", "l", "m", 100, false, 50000, &Params::l},
       {"tether", "g_T", "m/s^2", 0, true, 20, &Params::g_T},
-      {"sail", "m_S", "kg", 0, true, 1e5, &Params::m_S},
+      {"sail", "m_S", "kg", kMinMass, false, 1e5, &Params::m_S},
       {"sail", "g_S", "m/s^2", 0, true, 20, &Params::g_S},
-      {"sail", "J_z", "kg m^2", 0, true, 1e7, &Params::J_z},
+      {"sail", "J_z", "kg m^2", kMinYawInertia, false, 1e7, &Params::J_z},
       {"sail", "rho_S", "kg/m^3", 0, false, 1.5, &Params::rho_S},
       {"sail", "S_S", "m^2", 0, true, 1e4, &Params::S_S},
       {"sail", "C_SC", "1/rad", 0, false, 20, &Params::C_SC},

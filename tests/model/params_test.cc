@@ -242,6 +242,57 @@ TEST(ParamsTest, ZeroOnlyWhereOpenLoopPhysicsHasIt) {
   EXPECT_EQ(p.V20, p.V35);
 }
 
+// Masses and the sail's yaw inertia have positive lower bounds where MuJoCo's compiler needs them
+// (params.cc: 1e-6 kg, 1e-9 kg m^2): below, the message names the parameter and its range, not
+// "generated MJCF: MuJoCo could not load the model" (tests/mujoco/mjcf_builder_test.cc compiles
+// the bounds themselves)
+TEST(ParamsTest, TinyMassesAndYawInertiaNameTheirRange) {
+  const std::string good = ReadFile(kParamsPath);
+  const char* cases[][3] = {{"m_B = 4430.0", "m_B = 1e-300", "balloon.m_B"},
+                            {"m_T = 22.5", "m_T = 5e-7", "tether.m_T"},
+                            {"m_S = 90.0", "m_S = 1e-9", "sail.m_S"},
+                            {"J_z = 226.9", "J_z = 1e-300", "sail.J_z"}};
+  for (const auto& c : cases) {
+    try {
+      ParseParams(ReplaceOnce(good, c[0], c[1]), "test.toml");
+      ADD_FAILURE() << c[1] << " accepted";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(std::string("test.toml: ") + c[2] + " (line ", 0), 0u) << msg;
+      EXPECT_NE(msg.find(": out of range: "), std::string::npos) << msg;
+      EXPECT_NE(msg.find(std::string(c[2]).find("J_z") != std::string::npos ? "1e-09 <= J_z"
+                                                                            : "1e-06 <= m_"),
+                std::string::npos)
+          << msg;
+    }
+  }
+  const Params p = ParseParams(
+      ReplaceOnce(ReplaceOnce(good, "m_S = 90.0", "m_S = 1e-6"), "J_z = 226.9", "J_z = 1e-9"),
+      "test.toml");
+  EXPECT_EQ(p.m_S, 1e-6);
+  EXPECT_EQ(p.J_z, 1e-9);
+}
+
+TEST(ParamsTest, UnopenableFilesSayWhy) {
+  const auto dir = MakeTempDir("why");
+  std::filesystem::create_symlink(dir / "a", dir / "b");
+  std::filesystem::create_symlink(dir / "b", dir / "a");
+  try {
+    LoadParams((dir / "a").string());
+    ADD_FAILURE() << "a loop of links loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("Too many levels of symbolic links"), std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadParams("");
+    ADD_FAILURE() << "an empty path loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("\"\": an empty file name", 0), 0u) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ParamsTest, SyntaxErrorNamesTheLine) {
   const std::string good = ReadFile(kParamsPath);
   const std::string text = ReplaceOnce(good, "S_S = 6.05", "S_S = 6.05.1");

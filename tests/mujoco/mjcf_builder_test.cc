@@ -18,6 +18,8 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "model/frames.h"
 #include "model/params.h"
@@ -90,6 +92,50 @@ TEST(MjcfBuilderTest, GeneratedModelCompiles) {
   EXPECT_GE(m->nuserdata, 1);
   std::cout << "nq = " << m->nq << ", nv = " << m->nv << ", nbody = " << m->nbody
             << ", MuJoCo warning text: '" << err << "'\n";
+}
+
+// the parameter file's text with "key = ..." lines set to the given values
+std::string WithValues(std::string text,
+                       const std::vector<std::pair<std::string, std::string>>& kv) {
+  for (const auto& [key, value] : kv) {
+    const size_t pos = text.find("\n" + key + " = ");
+    EXPECT_NE(pos, std::string::npos) << key;
+    if (pos == std::string::npos) continue;
+    const size_t end = text.find('\n', pos + 1);
+    text.replace(pos + 1, end - pos - 1, key + " = " + value);
+  }
+  return text;
+}
+
+// Whatever the parameter loader accepts compiles: every mass, inertia, length and area at the
+// lower end of its range (params.cc), then at the upper end. MuJoCo refuses moving bodies lighter
+// than mjMINVAL = 1e-15, so the loader's bounds must keep the generated bodies above it.
+TEST(MjcfBuilderTest, ParametersAtTheEndsOfTheirRangesCompile) {
+  const std::string good = ReadFile(kParamsPath);
+  const std::vector<std::pair<std::string, std::string>> lowest = {
+      {"m_B", "1e-6"},  {"m_added", "0"}, {"S_B", "1e-300"},      {"m_T", "1e-6"},
+      {"l", "100"},     {"m_S", "1e-6"},  {"J_z", "1e-9"},        {"S_S", "1e-300"},
+      {"S_R", "0"},     {"x_OA", "-100"}, {"x_OR", "100"},        {"z_OA", "-100"},
+      {"z_OC", "-100"}, {"z_OR", "-100"}, {"delta_max", "1e-300"}};
+  const std::vector<std::pair<std::string, std::string>> highest = {
+      {"m_B", "1e6"},  {"m_added", "1e6"}, {"S_B", "1e6"},
+      {"m_T", "1e5"},  {"l", "50000"},     {"m_S", "1e5"},
+      {"J_z", "1e7"},  {"S_S", "1e4"},     {"S_R", "1e4"},
+      {"x_OA", "100"}, {"x_OR", "-100"},   {"z_OA", "100"},
+      {"z_OC", "100"}, {"z_OR", "100"},    {"delta_max", "1.5707963267948966"}};
+  for (const auto* values : {&lowest, &highest}) {
+    const Params p = ParseParams(WithValues(good, *values), "ends.toml");
+    std::string err;
+    const ModelPtr m = LoadXmlText(BuildMjcf(p), &err);
+    EXPECT_TRUE(m) << (values == &lowest ? "lowest" : "highest") << " values: MuJoCo: " << err;
+  }
+  // just below the lower bounds the loader refuses, naming the key (rather than MuJoCo refusing
+  // the generated model)
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"m_B", "9e-7"}, {"m_T", "9e-7"}, {"m_S", "1e-300"}, {"J_z", "9e-10"}}) {
+    EXPECT_THROW(ParseParams(WithValues(good, {{key, value}}), "ends.toml"), std::runtime_error)
+        << key << " = " << value;
+  }
 }
 
 TEST(MjcfBuilderTest, BodyMassesSumToSystemMass) {
