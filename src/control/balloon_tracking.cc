@@ -4,6 +4,13 @@
 
 namespace stratosat {
 
+namespace {
+// [m/s] above it V^3 >= 1e-300 stays a normal double (DBL_MIN = 2.2e-308), so the direct forms of
+// f' and f'' below lose no digits; the balloon's airspeed is that small only when it drifts
+// exactly with the wind (e.g. a lateral velocity of 1e-300 m/s)
+constexpr double kSmallAirspeed = 1e-100;
+}  // namespace
+
 TetherReference BalloonTracking(const Params& p, const ControllerConfig& c, const Trajectory& traj,
                                 double t, const Vec6& q, const Vec6& qd) {
   TetherReference r;
@@ -30,9 +37,16 @@ TetherReference BalloonTracking(const Params& p, const ControllerConfig& c, cons
   const double V = std::hypot(u, v);
   r.A_B2 = -k * V * v;
   double f1 = 0, f2 = 0;
-  if (V > 0) {
+  if (V > kSmallAirspeed) {
     f1 = -k * (u * u + 2 * v * v) / V;
     f2 = -k * v * (3 * u * u + 2 * v * v) / (V * V * V);
+  } else if (V > 0) {
+    // the same laws in the direction cosines of the airflow, c_u = u / V and c_v = v / V (both in
+    // [-1, 1]): f' = -k V (c_u^2 + 2 c_v^2), f'' = -k c_v (3 c_u^2 + 2 c_v^2). Below
+    // kSmallAirspeed, V^3 and the squares underflow and the forms above give 0 / 0
+    const double cu = u / V, cv = v / V;
+    f1 = -k * V * (cu * cu + 2 * cv * cv);
+    f2 = -k * cv * (3 * cu * cu + 2 * cv * cv);
   }
   const double A_B2_dot = f1 * y2;
   const double A_B2_ddot = f2 * y2 * y2 + f1 * y3;

@@ -73,6 +73,34 @@ TEST(BalloonTrackingTest, SignAndPaperVersusRod) {
   EXPECT_NEAR(BalloonTracking(p, c, traj, 0, s.q, s.qd).beta_d, -0.06729668845, 1e-10);
 }
 
+// The balloon drifting with the wind up to a vanishing airspeed V (a lateral velocity of 1e-300
+// m/s, say): f' and f'' of the drag are finite and continuous in V. The direct forms divide by V
+// and V^3, which underflow below ~1e-103 m/s and gave 0 / 0 = NaN: a "controller failure" of a
+// well-defined law at a valid state.
+TEST(BalloonTrackingTest, DragDerivativesAtAVanishingAirspeed) {
+  const Params p = PaperParams();
+  const ControllerConfig c;
+  const Trajectory traj;
+  auto at = [&](double v) {
+    State s = MidManeuverState();
+    s.qd[kX] = p.V35;  // u = 0: the balloon drifts with the wind
+    s.qd[kY] = v;
+    return BalloonTracking(p, c, traj, 4800.0, s.q, s.qd);
+  };
+  // with u = 0, f' = -2 k |v| and f'' = -2 k sign(v) for every v != 0: the references at any
+  // small |v| are those at |v| = 1e-50 m/s (the direct forms, no underflow there) up to the
+  // terms in v itself (k |v| / M < 1e-50 m/s^2) and rounding (1e-12 relative is ~1e4 ulps)
+  for (double v : {1e-300, 1e-250, 1e-200, 1e-150, 1e-110, 0.99e-100, 1.01e-100, 1e-90}) {
+    for (double sign : {1.0, -1.0}) {
+      const TetherReference r = at(sign * v), ref = at(sign * 1e-50);
+      ASSERT_TRUE(std::isfinite(r.delta4) && std::isfinite(r.beta_d_ddot)) << sign * v;
+      EXPECT_NEAR(r.delta3, ref.delta3, 1e-12 * std::fabs(ref.delta3)) << sign * v;
+      EXPECT_NEAR(r.delta4, ref.delta4, 1e-12 * std::fabs(ref.delta4)) << sign * v;
+      EXPECT_NEAR(r.beta_d_ddot, ref.beta_d_ddot, 1e-12 * std::fabs(ref.beta_d_ddot)) << sign * v;
+    }
+  }
+}
+
 TEST(BalloonTrackingTest, FeedforwardNoneZeroesDerivatives) {
   ControllerConfig c;
   c.feedforward = ControllerConfig::Feedforward::kNone;
