@@ -112,8 +112,18 @@ EngineIndex ResolveModel(const mjModel* m, const std::string& source) {
   }
 
   idx.actuator_rudder = mj_name2id(m, mjOBJ_ACTUATOR, mjcf_names::kRudder);
-  if (idx.actuator_rudder < 0 || m->nu != 1) {
+  if (idx.actuator_rudder < 0) {
     throw InputError(source, "actuator rudder", "missing", "one actuator named rudder");
+  }
+  if (m->nu != 1) {
+    std::string names;
+    for (int a = 0; a < m->nu; ++a) {
+      const char* n = mj_id2name(m, mjOBJ_ACTUATOR, a);
+      names += (a ? ", " : "") + (n ? std::string(n) : "#" + std::to_string(a));
+    }
+    throw InputError(source, "actuators",
+                     "the model has " + std::to_string(m->nu) + " actuators (" + names + ")",
+                     "one actuator, named rudder");
   }
   if (m->nuserdata < 1) {
     throw InputError(source, "size nuserdata", "no userdata slot for the simulation context",

@@ -49,12 +49,14 @@ class Comparison {
 
   void Numbers(const std::string& field, const mjtNum* a, const mjtNum* b, int n) const {
     double scale = 0.0, diff = 0.0;
+    bool finite = true;
     for (int i = 0; i < n; ++i) {
       scale = std::max({scale, std::fabs(a[i]), std::fabs(b[i])});
       diff = std::max(diff, std::fabs(a[i] - b[i]));
+      finite = finite && std::isfinite(a[i]) && std::isfinite(b[i]);
     }
-    // written so that a NaN anywhere fails
-    if (!(diff <= kMjcfCheckTolerance * scale)) {
+    // written so that a NaN anywhere fails; an infinity would pass the relative test (inf <= inf)
+    if (!finite || !(diff <= kMjcfCheckTolerance * scale)) {
       Fail(field, Join(a, n), Join(b, n));
     }
   }
@@ -224,6 +226,14 @@ void CheckRudder(const Comparison& c) {
   const int a = mj_name2id(m, mjOBJ_ACTUATOR, mjcf_names::kRudder);
   const int r = mj_name2id(ref, mjOBJ_ACTUATOR, mjcf_names::kRudder);
   const std::string act = std::string("actuator ") + mjcf_names::kRudder;
+  // the transmission: the rudder drives the sail's yaw hinge with gear 1 (the deflection is ctrl;
+  // another joint or a gear would not change the loads, but it is not the parameters' rudder)
+  c.Int(act + " trntype (0 = joint)", m->actuator_trntype[a], ref->actuator_trntype[r]);
+  if (m->actuator_trnid[2 * a] != ref->actuator_trnid[2 * r]) {
+    c.Fail(act + " joint", Name(m, mjOBJ_JOINT, m->actuator_trnid[2 * a]),
+           Name(ref, mjOBJ_JOINT, ref->actuator_trnid[2 * r]));
+  }
+  c.Numbers(act + " gear", m->actuator_gear + 6 * a, ref->actuator_gear + 6 * r, 6);
   c.Int(act + " ctrllimited", m->actuator_ctrllimited[a], ref->actuator_ctrllimited[r]);
   c.Numbers(act + " ctrlrange (-delta_max delta_max)", m->actuator_ctrlrange + 2 * a,
             ref->actuator_ctrlrange + 2 * r, 2);
@@ -247,6 +257,12 @@ void CheckMjcfAgainstParams(const mjModel* m, const Params& p, const std::string
   CheckConstraints(c);
   CheckOption(c);
   CheckRudder(c);
+}
+
+void CheckMjcfFile(const std::string& path, const Params& p) {
+  const ModelPtr m = LoadMjcfFile(path);
+  ResolveModel(m.get(), path);
+  CheckMjcfAgainstParams(m.get(), p, path);
 }
 
 }  // namespace stratosat

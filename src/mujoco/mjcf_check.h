@@ -20,13 +20,13 @@
 //               actuator has no force of its own), warmstart (where the solver starts), sensor,
 //               filterparent (contacts). The enable flags of 2.2.2 (override, energy, fwdinv,
 //               sensornoise, multiccd) only concern contacts or diagnostics: not compared.
-//   rudder      ctrllimited, ctrlrange = [-delta_max, delta_max] (the deflection the engine
-//               applies is ctrl clamped to it), and no force of its own (dyn/gain/bias types and
-//               parameters)
+//   rudder      a joint transmission on sail_yaw with gear 1, ctrllimited, ctrlrange =
+//               [-delta_max, delta_max] (the deflection the engine applies is ctrl clamped to it),
+//               and no force of its own (dyn/gain/bias types and parameters)
 // (world gravity, joint names, types, axes and the tree are ResolveModel's, engine_model.h.)
 //
 // Tolerance: |model - parameters| <= 1e-12 max(|model|, |parameters|) per number (per vector or
-// tensor: of its largest entry). BuildMjcf writes every number with 17 significant digits, which
+// tensor: of its largest entry); a NaN or an infinity never matches. BuildMjcf writes every number with 17 significant digits, which
 // reads back as the same double, so an exported MJCF (models/stratosat.xml) matches exactly; the
 // 1e-12 only absorbs the compiler's rounding when an inertia is given in a rotated frame (an
 // eigen-decomposition, ~1e-15 relative) or numbers printed with 13 or more digits. A value off by
@@ -48,6 +48,11 @@ inline constexpr double kMjcfCheckTolerance = 1e-12;
 // Throws InputError "source: FIELD: the model has A, the parameters give B" at the first mismatch
 // (for example FIELD = "body sail_gimbal mass"). m must have passed ResolveModel.
 void CheckMjcfAgainstParams(const mjModel* m, const Params& p, const std::string& source);
+
+// The user MJCF at path loaded, resolved (ResolveModel) and checked as above, without simulating
+// it: how a scenario that runs the analytic engine still rejects a wrong [scenario] mjcf.
+// Throws InputError.
+void CheckMjcfFile(const std::string& path, const Params& p);
 
 }  // namespace stratosat
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "io/input_error.h"
+#include "mujoco/mjcf_check.h"
 #include "mujoco/warning_text.h"
 
 namespace stratosat {
@@ -57,6 +58,9 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
     sim_->SetState(sc_.initial);
     sim_->SetPolicy(&recorder_, 1);
   } else {
+    // the analytic model does not run the user's MJCF, but a scenario is valid or not whatever
+    // the engine: a [scenario] mjcf that does not match the parameters is refused here too
+    if (!sc_.mjcf_path.empty()) CheckMjcfFile(sc_.mjcf_path, sc_.params);
     analytic_state_ = sc_.initial;
   }
 }

@@ -136,6 +136,11 @@ TEST(EngineModelTest, RejectsModelsThatDifferFromTheExpectedStructure) {
        "equality"},
       {"no nuserdata", ReplaceOnce(good, "  <size nuserdata=\"1\"/>\n", ""), "size nuserdata"},
       {"no rudder actuator", RemoveBlock(good, "  <actuator>", "</actuator>\n"), "actuator rudder"},
+      // the rudder is there: the message counts the actuators (not "actuator rudder: missing")
+      {"a second actuator",
+       ReplaceOnce(good, "  </actuator>",
+                   "    <motor name=\"push\" joint=\"tether_alpha\"/>\n  </actuator>"),
+       "actuators: the model has 2 actuators (rudder, push)"},
       // disable flags that would drop the loads or the constraints (engine_model.h)
       {"passive forces disabled (no mjcb_passive)",
        ReplaceOnce(good, "<flag contact=\"disable\"",

@@ -246,6 +246,17 @@ TEST(MjcfCheckTest, EachPhysicsFieldClassIsRefusedByName) {
       {"rudder actuator with a bias",
        ReplaceOnce(good, rudder, rudder + " biastype=\"affine\" biasprm=\"0 -1 0\""),
        "actuator rudder biastype", "1", "0"},
+      // the rudder's transmission: another joint, a gear (the deflection would not be the
+      // parameters' rudder even though the actuator applies no force)
+      {"rudder on another joint",
+       ReplaceOnce(good, "<general name=\"rudder\" joint=\"sail_yaw\"",
+                   "<general name=\"rudder\" joint=\"tether_alpha\""),
+       "actuator rudder joint", "tether_alpha", "sail_yaw"},
+      {"rudder gear", ReplaceOnce(good, rudder, rudder + " gear=\"2\""), "actuator rudder gear",
+       "2 0 0 0 0 0", "1 0 0 0 0 0"},
+      // an infinity passes a relative test (|inf - x| <= 1e-12 inf): it must not match
+      {"infinite tether mass", ReplaceOnce(good, "mass=\"22.5\"", "mass=\"inf\""),
+       "body tether mass", "inf", "22.5"},
   };
   for (const Mismatch& c : cases) {
     SCOPED_TRACE(c.name);

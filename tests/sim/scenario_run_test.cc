@@ -488,6 +488,38 @@ TEST(ScenarioRunFailureTest, DurationOffTheTimeGridIsRejected) {
   EXPECT_EQ(ScenarioRun(sc, "analytic").total_steps(), 3);
 }
 
+TEST(ScenarioRunFailureTest, UserMjcfIsCheckedWhateverTheEngine) {
+  // a scenario is valid or not whatever the engine: the analytic model does not run the user's
+  // MJCF, but one that does not match the parameters (or does not load) is refused there too
+  const auto dir = TempDir("run_mjcf");
+  std::string xml = ReadText(std::string(STRATOSAT_MODELS_DIR) + "/stratosat.xml");
+  xml.replace(xml.find("mass=\"4430\""), 11, "mass=\"4431\"");
+  std::ofstream(dir / "heavier.xml") << xml;
+  std::ofstream(dir / "not_xml.xml") << "not xml\n";
+  Scenario sc = LoadScenario(PaperScenarioPath());
+  sc.duration = 1.0;
+  for (const char* name : {"heavier.xml", "not_xml.xml"}) {
+    sc.mjcf_path = (dir / name).string();
+    for (const char* engine : {"analytic", "mujoco"}) {
+      try {
+        ScenarioRun run(sc, engine);
+        ADD_FAILURE() << name << " accepted by the " << engine << " engine";
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(sc.mjcf_path + ": ", 0), 0u) << e.what();
+        if (std::string(name) == "heavier.xml") {
+          EXPECT_NE(std::string(e.what()).find("body balloon mass: the model has 4431"),
+                    std::string::npos)
+              << e.what();
+        }
+      }
+    }
+  }
+  // the committed MJCF matches: both engines run
+  sc.mjcf_path = std::string(STRATOSAT_MODELS_DIR) + "/stratosat.xml";
+  EXPECT_EQ(ScenarioRun(sc, "analytic").total_steps(), 10);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ScenarioRunTest, BitIdenticalRerunsAndThreads) {
   Scenario a = LoadScenario(PaperScenarioPath());
   a.duration = 300;
