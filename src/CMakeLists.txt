@@ -29,7 +29,8 @@ target_link_libraries(stratosat_control PUBLIC stratosat_analytic)
 
 add_library(stratosat_mujoco mujoco/mjcf_builder.cc mujoco/engine_model.cc mujoco/warning_text.cc
                              mujoco/force_callbacks.cc mujoco/engine_sim.cc
-                             mujoco/mujoco_messages.cc mujoco/mjcf_load.cc mujoco/mjcf_check.cc)
+                             mujoco/mujoco_messages.cc mujoco/mjcf_load.cc mujoco/mjcf_check.cc
+                             mujoco/mjcf_references.cc)
 target_link_libraries(stratosat_mujoco PUBLIC stratosat_model Eigen3::Eigen mujoco::mujoco)
 
 add_library(stratosat_validation validation/validation.cc)

@@ -31,6 +31,7 @@ stratosat_test(mujoco/warning_text_test stratosat_mujoco)
 stratosat_test(mujoco/engine_sim_test stratosat_mujoco)
 stratosat_test(mujoco/mujoco_messages_test stratosat_mujoco)
 stratosat_test(mujoco/mjcf_check_test stratosat_mujoco)
+stratosat_test(mujoco/mjcf_references_test stratosat_mujoco)
 stratosat_test(validation/engine_vs_analytic_test stratosat_validation)
 
 # hierarchical controller, one test file per level

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "io/input_error.h"
+#include "mujoco/mjcf_references.h"
 
 namespace stratosat {
 
@@ -16,6 +17,7 @@ ModelPtr Checked(mjModel* m, const std::string& source, const char* err) {
 }  // namespace
 
 ModelPtr LoadMjcfFile(const std::string& path) {
+  CheckMjcfReferences(path);  // no FIFO or device for the compiler to block on
   char err[1024] = "";
   return Checked(mj_loadXML(path.c_str(), nullptr, err, sizeof err), path, err);
 }

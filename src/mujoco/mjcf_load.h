@@ -22,6 +22,8 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
 // Compile the MJCF file at path / the MJCF text xml. Throw InputError(source, "", "MuJoCo could
 // not load the model: " + MuJoCo's message) when MuJoCo refuses it (source is path for a file).
+// A file's references are checked first (mjcf_references.h: no FIFO or device for MuJoCo to wait
+// on).
 ModelPtr LoadMjcfFile(const std::string& path);
 ModelPtr LoadMjcfText(const std::string& xml, const std::string& source);
 
