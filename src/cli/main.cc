@@ -95,6 +95,21 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // an option given with an empty value (--out "", --engine "", a scenario "") is a mistake, not
+  // the option left out: an empty --out would otherwise write to the default place
+  for (const CLI::App* sub : app.get_subcommands()) {
+    for (const CLI::Option* opt : sub->get_options()) {
+      if (opt->get_type_size_max() == 0) continue;  // a flag
+      for (const std::string& v : opt->results()) {
+        if (!v.empty()) continue;
+        const std::string name = opt->get_name().empty() ? "argument" : opt->get_name();
+        std::cerr << "error: "
+                  << InputError::Format("command line", name, "is empty", opt->get_description())
+                  << "\n";
+        return 2;
+      }
+    }
+  }
   try {
     if (*validate) return RunValidate(vo);
     if (*run) return RunScenarioCommand(ro);

@@ -268,8 +268,9 @@ const std::vector<CliCase>& Cases() {
       {"params_negative_mass",
        [](const fs::path& d) {
          const std::string s = ScenarioWithParams(d, ParamsWith("m_S = 90.0", "m_S = -90.0"));
-         return Invocation{RunArgs(s, d),
-                           {(d / "params.toml").string(), "sail.m_S", "out of range", "0 < m_S"}};
+         return Invocation{
+             RunArgs(s, d),
+             {(d / "params.toml").string(), "sail.m_S", "out of range", "1e-06 <= m_S"}};
        }},
       {"params_zero_area",
        [](const fs::path& d) {
@@ -365,7 +366,7 @@ const std::vector<CliCase>& Cases() {
          Write(d / "params.toml", ParamsWith("m_T = 22.5", "m_T = 0.0"));
          const std::string p = (d / "params.toml").string();
          return Invocation{{"export-mjcf", "--params", p, "--out", (d / "out").string()},
-                           {p, "tether.m_T", "0 < m_T"}};
+                           {p, "tether.m_T", "1e-06 <= m_T"}};
        }},
       {"validate_missing_params",
        [](const fs::path& d) {
@@ -722,6 +723,116 @@ const std::vector<CliCase>& FailureCases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(ControllerAndTimeGrid, CliBadInput, ::testing::ValuesIn(FailureCases()),
+                         [](const ::testing::TestParamInfo<CliCase>& i) {
+                           return std::string(i.param.name);
+                         });
+
+// Found by probing the program as a hostile user would (ISSUE8 sections 2 and 3): values that
+// were taken for absent, ignored, or named the wrong cause; files that made MuJoCo block
+const std::vector<CliCase>& HostileCases() {
+  static const std::vector<CliCase> cases = {
+      // an option given with an empty value is not the option left out
+      {"empty_engine",
+       [](const fs::path& d) {
+         auto args = RunArgs(WriteScenario(d, ShortScenario()), d);
+         args.insert(args.end(), {"--engine", ""});
+         return Invocation{args, {"command line: --engine: is empty"}};
+       }},
+      {"empty_out",
+       [](const fs::path& d) {
+         // formerly out/<scenario name> in the working folder
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", ""},
+                           {"command line: --out: is empty"}};
+       }},
+      {"empty_scenario_argument",
+       [](const fs::path&) {
+         return Invocation{{"run", "", "--no-progress"}, {"command line: scenario: is empty"}};
+       }},
+      {"export_empty_out",
+       [](const fs::path&) {
+         // formerly the MJCF on standard output
+         return Invocation{{"export-mjcf", "--out", ""}, {"command line: --out: is empty"}};
+       }},
+      {"validate_empty_params",
+       [](const fs::path&) {
+         return Invocation{{"validate", "--params", ""}, {"command line: --params: is empty"}};
+       }},
+      // a NUL in a path ends the name the system sees: this named models/params.toml
+      {"params_path_with_nul",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), kParamsPath + "\"", kParamsPath + "\\u0000x\""));
+         return Invocation{RunArgs(s, d), {s, "scenario.params (line ", "NUL character"}};
+       }},
+      {"params_path_is_a_folder",
+       [](const fs::path& d) {
+         fs::create_directory(d / "folder");
+         const std::string s =
+             WriteScenario(d, Replace(ShortScenario(), kParamsPath, (d / "folder").string()));
+         return Invocation{RunArgs(s, d), {s, "scenario.params (line ", "is a folder"}};
+       }},
+      // a key of the controller that does not run is still checked
+      {"open_loop_gain_nan",
+       [](const fs::path& d) {
+         std::string text =
+             Replace(ShortScenario(), "kind = \"hierarchical\"", "kind = \"open_loop\"");
+         const std::string s = WriteScenario(d, Replace(text, "k_d1 = 0.02", "k_d1 = nan"));
+         return Invocation{RunArgs(s, d), {s, "controller.k_d1 (line ", "is NaN"}};
+       }},
+      // the user's MJCF: checked with the analytic engine too, infinities never match, the
+      // rudder's transmission compared
+      {"mjcf_mismatch_with_the_analytic_engine",
+       [](const fs::path& d) {
+         Write(d / "heavier.xml",
+               Replace(ExportMjcf(d, "exported.xml"), "mass=\"4430\"", "mass=\"4431\""));
+         auto args = RunArgs(ScenarioWithMjcf(d, "heavier.xml"), d);
+         args.insert(args.end(), {"--engine", "analytic"});
+         return Invocation{args,
+                           {(d / "heavier.xml").string(), "body balloon mass", "4431", "4430"}};
+       }},
+      {"mjcf_infinite_mass",
+       [](const fs::path& d) {
+         Write(d / "inf.xml",
+               Replace(ExportMjcf(d, "exported.xml"), "mass=\"22.5\"", "mass=\"inf\""));
+         return Invocation{RunArgs(ScenarioWithMjcf(d, "inf.xml"), d),
+                           {(d / "inf.xml").string(), "body tether mass: the model has inf"}};
+       }},
+      {"mjcf_rudder_gear",
+       [](const fs::path& d) {
+         Write(d / "gear.xml",
+               Replace(ExportMjcf(d, "exported.xml"), "gainprm=\"0\"", "gainprm=\"0\" gear=\"3\""));
+         return Invocation{RunArgs(ScenarioWithMjcf(d, "gear.xml"), d),
+                           {(d / "gear.xml").string(), "actuator rudder gear", "3 0 0 0 0 0"}};
+       }},
+      // a FIFO named by the MJCF blocked MuJoCo's compiler forever
+      {"mjcf_texture_is_a_fifo",
+       [](const fs::path& d) {
+         Write(d / "tex.xml",
+               Replace(ExportMjcf(d, "exported.xml"), "<asset>",
+                       "<asset><texture name=\"t\" type=\"2d\" file=\"pipe.png\"/>"));
+         mkfifo((d / "pipe.png").c_str(), 0644);
+         return Invocation{
+             RunArgs(ScenarioWithMjcf(d, "tex.xml"), d),
+             {(d / "tex.xml").string(), "<texture file=\"pipe.png\">", "a FIFO (named pipe)"}};
+       }},
+      // a tiny mass is the parameter file's error, not "generated MJCF: MuJoCo could not load"
+      {"tiny_sail_yaw_inertia",
+       [](const fs::path& d) {
+         const std::string s = ScenarioWithParams(d, ParamsWith("J_z = 226.9", "J_z = 1e-300"));
+         return Invocation{RunArgs(s, d),
+                           {(d / "params.toml").string() + ": sail.J_z", "1e-09 <= J_z"}};
+       }},
+      {"export_tiny_balloon_mass",
+       [](const fs::path& d) {
+         Write(d / "params.toml", ParamsWith("m_B = 4430.0", "m_B = 1e-300"));
+         const std::string p = (d / "params.toml").string();
+         return Invocation{{"export-mjcf", "--params", p}, {p + ": balloon.m_B", "1e-06 <= m_B"}};
+       }},
+  };
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Hostile, CliBadInput, ::testing::ValuesIn(HostileCases()),
                          [](const ::testing::TestParamInfo<CliCase>& i) {
                            return std::string(i.param.name);
                          });
