@@ -110,7 +110,14 @@ nlohmann::json ValidationFigures(const std::string& params_path) {
 
 int RunValidate(const ValidateOptions& o) {
   FileOutput file(o.out);  // checked before the comparisons run
-  const nlohmann::json j = ValidationFigures(o.params);
+  nlohmann::json j;
+  try {
+    j = ValidationFigures(o.params);
+  } catch (const ValidationDiverged& e) {
+    // figures of a simulation MuJoCo reset would describe its reset state: none are written
+    std::cerr << "error: " << o.params << ": " << e.what() << " (no figures written)\n";
+    return 3;
+  }
   file.Commit(j.dump(2) + "\n");
   WriteStandardOutput(j.dump(2) + "\n");
   return 0;

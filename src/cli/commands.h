@@ -11,8 +11,10 @@ struct ValidateOptions {
   std::string params;  // parameter file
   std::string out;     // optional JSON file
 };
-// runs every engine-vs-analytic comparison; returns the figures
+// runs every engine-vs-analytic comparison; returns the figures (throws ValidationDiverged when a
+// comparison's MuJoCo simulation warned or left the finite numbers, validation.h)
 nlohmann::json ValidationFigures(const std::string& params_path);
+// exit code: 0, or 3 when a comparison diverged (nothing written then)
 int RunValidate(const ValidateOptions& o);
 
 struct RunOptions {

@@ -2,8 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+
+#include "mujoco/warning_text.h"
 
 namespace stratosat {
+
+namespace {
+
+bool Finite(const State& s) { return s.q.allFinite() && s.qd.allFinite(); }
+
+// one step of a comparison's simulation; throws ValidationDiverged when MuJoCo warned during it
+// (the figures would then describe MuJoCo's reset state) or the state is not finite
+void CheckedStep(EngineSim& sim, const char* comparison) {
+  const double t = sim.time();
+  sim.Step();
+  std::string cause;
+  const std::vector<MujocoWarning> w = RaisedWarnings(sim.model(), sim.data());
+  if (!w.empty()) {
+    cause = "MuJoCo warning " + w.front().Text();
+    if (!sim.last_warning().empty()) cause += " (MuJoCo: \"" + sim.last_warning() + "\")";
+  } else if (!Finite(sim.GetState())) {
+    cause = "the state is not finite";
+  } else {
+    return;
+  }
+  char when[64];
+  std::snprintf(when, sizeof when, "%.10g", t + sim.model()->opt.timestep);
+  throw ValidationDiverged(std::string(comparison) + " diverged at t = " + when + " s: " + cause);
+}
+
+}  // namespace
 
 State RandomState(std::mt19937& rng, double max_angle) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -75,8 +104,13 @@ TrajectoryErrors CompareOpenLoop(const Params& p, const State& start, double del
   TrajectoryErrors e;
   const long n = std::lround(duration / dt);
   for (long k = 0; k < n; ++k) {
-    sim.Step();
+    CheckedStep(sim, "the open-loop comparison (MuJoCo)");
     a = Rk4Step(model, a, delta, dt);
+    if (!Finite(a)) {
+      throw ValidationDiverged("the open-loop comparison (analytic model) diverged at t = " +
+                               std::to_string(static_cast<double>(k + 1) * dt) +
+                               " s: the state is not finite");
+    }
     const State s = sim.GetState();
     e.max_abs_dx_m = std::max(e.max_abs_dx_m, std::fabs(s.q[kX] - a.q[kX]));
     e.max_abs_dy_m = std::max(e.max_abs_dy_m, std::fabs(s.q[kY] - a.q[kY]));
@@ -108,7 +142,7 @@ PendulumResult PendulumPeriod(const Params& p, double beta0, double duration, do
   double prev = beta0, t_prev = 0;
   const long n = std::lround(duration / dt);
   for (long k = 0; k < n; ++k) {
-    sim.Step();
+    CheckedStep(sim, "the pendulum period (MuJoCo)");
     const double b = sim.GetState().q[kBeta];
     if (prev < 0 && b >= 0) crossings.push_back(t_prev + dt * (-prev) / (b - prev));
     prev = b;
@@ -160,7 +194,7 @@ ConservationResult Conservation(const Params& p, double duration, double dt) {
   ConservationResult r;
   const long n = std::lround(duration / dt);
   for (long k = 0; k < n; ++k) {
-    sim.Step();
+    CheckedStep(sim, "the conservation check (MuJoCo)");
     r.energy_drift_rel = std::max(r.energy_drift_rel, std::fabs(energy() - E0) / scale);
     r.com_altitude_drift_m = std::max(r.com_altitude_drift_m, std::fabs(com_altitude() - h0));
     r.balloon_altitude_excursion_m =

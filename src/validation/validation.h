@@ -9,6 +9,8 @@
 #define STRATOSAT_VALIDATION_VALIDATION_H_
 
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "analytic/lagrange_model.h"
@@ -17,6 +19,14 @@
 #include "mujoco/engine_sim.h"
 
 namespace stratosat {
+
+// A comparison whose MuJoCo simulation stopped being one: MuJoCo warned (and, for a bad number,
+// reset mjData to the model's initial state, after which the figures would compare that state), or
+// a state is no longer finite. what(): "<comparison> diverged at t = T s: <cause>".
+class ValidationDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // a random state around the paper's operating point: balloon near 35 km moving east at about the
 // wind speed, angles alpha, beta, psi uniform in [-max_angle, max_angle], small angular rates

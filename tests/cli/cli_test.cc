@@ -877,6 +877,22 @@ TEST(CliFailureTest, DivergenceNamesMuJoCosWarningAndTheLastFiniteState) {
   fs::remove_all(dir);
 }
 
+TEST(CliFailureTest, ValidateWhoseSimulationDivergesExitsWith3) {
+  // J_z = 1e-9 kg m^2: MuJoCo's mass matrix is near singular (mjWARN_INERTIA); validate printed the
+  // figures of MuJoCo's reset state with exit 0 before
+  const fs::path dir = TempDir("cli_validate_diverged");
+  Write(dir / "params.toml", ParamsWith("J_z = 226.9", "J_z = 1e-9"));
+  const CliResult r = RunCli(
+      {"validate", "--params", (dir / "params.toml").string(), "--out", (dir / "v.json").string()},
+      dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("diverged at t = "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("MuJoCo warning mjWARN_INERTIA"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(Tree(dir), (std::set<std::string>{"params.toml"}));  // no v.json, no MUJOCO_LOG.TXT
+  fs::remove_all(dir);
+}
+
 TEST(CliFailureTest, ControllerFailureExitsWith3AndItsCause) {
   // rho_S = 1e-300 kg/m^3 passes the parameter checks (not 0) but leaves the rudder an authority
   // b2 ~ 1e-296 N m/rad: eq. (17) overflows at the first update. Never a rudder of 0 and "completed".

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -199,6 +200,35 @@ TEST(EngineVsAnalyticTest, RoundedBuoyancyMakesTheCentreOfInertiaClimb) {
 
 // ---------------------------------------------------------------------------------------------
 // the comparison can fail
+
+// A comparison whose MuJoCo simulation warns (a sail yaw inertia of 1e-9 kg m^2 makes MuJoCo's mass
+// matrix near singular at the level hinge, scenario_run_test.cc): an error naming the comparison and
+// the warning, never figures of MuJoCo's reset state (they read energy_drift_rel = 1 before)
+TEST(EngineVsAnalyticTest, AComparisonThatDivergesSaysSo) {
+  Params p = PaperParams();
+  p.J_z = 1e-9;
+  const struct {
+    const char* name;
+    std::function<void()> run;
+  } cases[] = {
+      {"the open-loop comparison", [&] { CompareOpenLoop(p, TiltedStart(), 0.01, 20.0, 0.1); }},
+      {"the pendulum period", [&] { PendulumPeriod(p, 1e-4, 20.0, 0.1); }},
+      {"the conservation check", [&] { Conservation(p, 20.0, 0.1); }},
+  };
+  for (const auto& c : cases) {
+    try {
+      c.run();
+      ADD_FAILURE() << c.name << ": no error";
+    } catch (const ValidationDiverged& e) {
+      const std::string msg = e.what();
+      std::cout << msg << "\n";
+      EXPECT_EQ(msg.rfind(std::string(c.name) + " (MuJoCo) diverged at t = ", 0), 0u) << msg;
+      EXPECT_NE(msg.find("MuJoCo warning mjWARN_"), std::string::npos) << msg;
+    }
+  }
+  // the committed parameters: no warning, no error (the figures themselves are tested above)
+  EXPECT_NO_THROW(CompareOpenLoop(PaperParams(), TiltedStart(), 0.01, 20.0, 0.1));
+}
 
 TEST(EngineVsAnalyticTest, MassMatrixComparisonCatchesAOnePercentParameterError) {
   // the engine with Table 1, the analytic model with J_z 1 % too large: the comparison must see it
