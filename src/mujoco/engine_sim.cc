@@ -41,6 +41,45 @@ EngineSim::EngineSim(const Params& p, double timestep, const std::string& mjcf_p
   G_ = PaperToEngineMap(ctx_.idx);
   saved_.resize(static_cast<size_t>(m_->nq + 2 * m_->nv + m_->na + m_->nu + 1));
   RegisterContext(m_.get(), d_.get(), &ctx_);
+  if (!mjcf_path.empty()) {
+    try {
+      ProbeUserModel(source);
+    } catch (...) {
+      UnregisterContext(d_.get());  // the destructor of a constructor that throws does not run
+      throw;
+    }
+  }
+}
+
+void EngineSim::ProbeUserModel(const std::string& source) {
+  // RK4 needs more stack than Euler, and the loads' mj_applyFT take theirs too: so the step tried
+  // is an RK4 step with the loads, from the model's initial state with the rudder at 0
+  const int integrator = m_->opt.integrator;
+  m_->opt.integrator = mjINT_RK4;
+  std::string error;
+  try {
+    Step();
+  } catch (const MujocoError& e) {
+    error = e.what();
+  }
+  m_->opt.integrator = integrator;
+  if (!error.empty()) {
+    throw InputError(source, "size nstack",
+                     "MuJoCo cannot step the model (" + error +
+                         "): its stack (nstack = " + std::to_string(m_->nstack) + ") is too small",
+                     "a larger nstack, or no nstack attribute (MuJoCo's own size)");
+  }
+  if (d_->warning[mjWARN_CNSTRFULL].number > 0) {
+    throw InputError(source, "size njmax",
+                     "the model's constraint rows (njmax = " + std::to_string(m_->njmax) +
+                         ") cannot hold the two level constraints: MuJoCo drops them",
+                     "njmax >= 2, or no njmax attribute (MuJoCo's own size)");
+  }
+  // back to the state of a new simulation (mj_resetData also clears userdata: attach again)
+  mj_resetData(m_.get(), d_.get());
+  ReattachContext(d_.get(), &ctx_);
+  ctx_.steps = 0;
+  last_warning_.clear();
 }
 
 EngineSim::~EngineSim() { UnregisterContext(d_.get()); }

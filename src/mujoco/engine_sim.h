@@ -33,7 +33,8 @@ namespace stratosat {
 class EngineSim {
  public:
   // Builds the MJCF from p, or loads the MJCF file mjcf_path when it is not empty (then checks that
-  // it has the expected structure, ResolveModel, and the parameters' physics, mjcf_check.h).
+  // it has the expected structure, ResolveModel, and the parameters' physics, mjcf_check.h, and
+  // steps it once on scratch data: a <size> too small for a step, nstack or njmax, is refused).
   // timestep [s] overrides the model's. Throws InputError.
   EngineSim(const Params& p, double timestep, const std::string& mjcf_path = "");
   ~EngineSim();
@@ -82,6 +83,9 @@ class EngineSim {
   const EngineIndex& index() const { return ctx_.idx; }
 
  private:
+  // one step of a user's MJCF before it is used (the constructor): its <size> too small for this
+  // model (nstack, njmax) is an InputError here rather than an internal error mid-run
+  void ProbeUserModel(const std::string& source);
   void Forward();                     // mj_forward, then the checks of Step
   void ThrowIfMisused() const;        // before MuJoCo runs: flags, callbacks, a pending fault
   void ThrowIfFaulted(bool stepped);  // after MuJoCo ran: faults, callbacks that did not run

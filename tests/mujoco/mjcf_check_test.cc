@@ -279,6 +279,67 @@ TEST(MjcfCheckTest, EachPhysicsFieldClassIsRefusedByName) {
   std::cout << cases.size() << " mismatches refused\n";
 }
 
+// A <size> too small for a step of this model: MuJoCo's compiler accepts a stack that holds
+// mj_forward, but an RK4 step with the loads needs more, and its mju_error came out of the run as
+// an internal error (exit 1). EngineSim steps a user's MJCF once before it is used: every stack
+// size either works or is an InputError naming nstack (and some sizes in between show it).
+TEST(MjcfCheckTest, ASizeTooSmallForAStepIsRefusedBeforeTheRun) {
+  const Params p = PaperParams();
+  const std::string good = ReadFile(kCommitted);
+  auto with_stack = [&](int nstack) {
+    return ReplaceOnce(good, "<size nuserdata=\"1\"/>",
+                       "<size nuserdata=\"1\" nstack=\"" + std::to_string(nstack) + "\"/>");
+  };
+  auto compiles = [&](int nstack) {
+    const TempFile f(with_stack(nstack));
+    try {
+      LoadMjcfFile(f.path());
+      return true;
+    } catch (const InputError&) {
+      return false;
+    }
+  };
+  // the smallest stack MuJoCo's compiler accepts (it needs one for mj_setConst's mj_forward)
+  int lo = 1, hi = 1 << 20;
+  ASSERT_FALSE(compiles(lo));
+  ASSERT_TRUE(compiles(hi));
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    (compiles(mid) ? hi : lo) = mid;
+  }
+  // from there up, every size either runs or is refused before the run, naming nstack
+  int refused = 0;
+  for (int nstack = hi; nstack < hi + 200; ++nstack) {
+    const TempFile f(with_stack(nstack));
+    try {
+      EngineSim sim(p, 0.1, f.path());
+      State s;
+      s.q << 0, 1000, -35000, 0.01, 0.01, 0.1;
+      s.qd << 30, 0, 0, 0, 0, 0;
+      sim.SetState(s);
+      sim.SetDelta(0.02);
+      for (int k = 0; k < 3; ++k) sim.Step();  // what passed the probe steps
+    } catch (const InputError& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("size nstack: MuJoCo cannot step the model"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  std::cout << "smallest stack compiled: " << hi << "; refused before the run: " << refused
+            << " of the 200 sizes above it\n";
+  EXPECT_GT(refused, 0);
+  // a constraint buffer of one row would drop a level constraint (mjWARN_CNSTRFULL)
+  const TempFile f(
+      ReplaceOnce(good, "<size nuserdata=\"1\"/>", "<size nuserdata=\"1\" njmax=\"1\"/>"));
+  try {
+    EngineSim sim(p, 0.1, f.path());
+    ADD_FAILURE() << "njmax = 1 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("size njmax"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MjcfCheckTest, CommittedModelAgainstChangedParametersIsRefused) {
   // the parameters are the reference: the committed MJCF no longer matches changed parameters
   struct Case {
