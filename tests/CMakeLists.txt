@@ -33,6 +33,7 @@ stratosat_test(mujoco/engine_sim_test stratosat_mujoco)
 stratosat_test(mujoco/mujoco_messages_test stratosat_mujoco)
 stratosat_test(mujoco/mjcf_check_test stratosat_mujoco)
 stratosat_test(mujoco/mjcf_load_test stratosat_mujoco)
+stratosat_test(mujoco/mjcf_references_test stratosat_mujoco)
 stratosat_test(validation/engine_vs_analytic_test stratosat_validation)
 stratosat_test(validation/validation_test stratosat_validation)
 

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "io/input_error.h"
+#include "mujoco/mjcf_references.h"
 
 namespace stratosat {
 
@@ -27,6 +28,7 @@ ModelPtr LoadMjcfFile(const std::string& path) {
   if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
     throw InputError(path, "", "is not a regular file", "an MJCF (XML) file");
   }
+  CheckMjcfReferences(path);  // nor for the files it names (include, mesh, texture, ...)
   char err[1024] = "";
   return Checked(mj_loadXML(path.c_str(), nullptr, err, sizeof err), path, err);
 }

@@ -307,8 +307,9 @@ TEST(TomlInputFromFileTest, ReadsARegularFile) {
 TEST(TomlInputFromFileTest, MissingFile) {
   const TempFolder dir;
   const std::string path = dir.Path("absent.toml");
-  EXPECT_EQ(ErrorOf([&] { TomlInput::FromFile(path); }),
-            path + ": cannot open file (missing or unreadable)");
+  EXPECT_EQ(
+      ErrorOf([&] { TomlInput::FromFile(path); }),
+      path + ": cannot open file: No such file or directory (accepted: a readable TOML text file)");
 }
 
 TEST(TomlInputFromFileTest, UnreadableFile) {
@@ -317,14 +318,15 @@ TEST(TomlInputFromFileTest, UnreadableFile) {
   const std::string path = dir.Write("locked.toml", "[s]\n");
   ASSERT_EQ(chmod(path.c_str(), 0), 0);
   EXPECT_EQ(ErrorOf([&] { TomlInput::FromFile(path); }),
-            path + ": cannot open file (missing or unreadable)");
+            path + ": cannot open file: Permission denied (accepted: a readable TOML text file)");
 }
 
 TEST(TomlInputFromFileTest, FolderIsRefused) {
   const TempFolder dir;
   const std::string path = dir.Path("sub");
   std::filesystem::create_directory(path);
-  EXPECT_EQ(ErrorOf([&] { TomlInput::FromFile(path); }), path + ": is a folder, not a file");
+  EXPECT_EQ(ErrorOf([&] { TomlInput::FromFile(path); }),
+            path + ": is a folder, not a file (accepted: a readable TOML text file)");
 }
 
 TEST(TomlInputFromFileTest, DevicesAreRefused) {
@@ -332,9 +334,9 @@ TEST(TomlInputFromFileTest, DevicesAreRefused) {
   // (read whole it would fill the memory). /dev/zero is tried only once /dev/null was refused, so
   // that a reader that reads devices fails here instead of reading /dev/zero forever.
   const std::string msg = ErrorOf([] { TomlInput::FromFile("/dev/null"); });
-  ASSERT_EQ(msg, "/dev/null: is not a regular file (accepted: a TOML text file)");
+  ASSERT_EQ(msg, "/dev/null: is not a regular file (accepted: a readable TOML text file)");
   EXPECT_EQ(ErrorOf([] { TomlInput::FromFile("/dev/zero"); }),
-            "/dev/zero: is not a regular file (accepted: a TOML text file)");
+            "/dev/zero: is not a regular file (accepted: a readable TOML text file)");
 }
 
 TEST(TomlInputFromFileTest, FifoIsRefusedWithoutBeingRead) {
@@ -363,7 +365,7 @@ TEST(TomlInputFromFileTest, FifoIsRefusedWithoutBeingRead) {
   const int reader = open(path.c_str(), O_RDONLY | O_NONBLOCK);
   writer.join();
   if (reader >= 0) close(reader);
-  EXPECT_EQ(msg, path + ": is not a regular file (accepted: a TOML text file)");
+  EXPECT_EQ(msg, path + ": is not a regular file (accepted: a readable TOML text file)");
 }
 
 TEST(TomlInputFromFileTest, EmptyFileIsAnEmptyDocument) {
