@@ -13,8 +13,10 @@ inline constexpr size_t kMaxPathComponent = 100;
 
 // what an accepted name is, for InputError's "accepted" part
 inline constexpr const char* kPathComponentAccepted =
-    "one folder name of 1 to 100 bytes: no '/', '\\' or control characters, not \".\" or \"..\", "
-    "not starting with '.' or a space, not ending with a space, e.g. paper_orbit_change";
+    "one folder name of 1 to 100 bytes of UTF-8: no '/', '\\', control or bidirectional "
+    "characters, not \".\" or \"..\", not starting with '.', '-', '~' or a space, not ending with "
+    "a "
+    "space, e.g. paper_orbit_change";
 
 // "" when name is one safe path component, else what is wrong with it
 std::string PathComponentProblem(const std::string& name);

@@ -459,6 +459,26 @@ const std::vector<CliCase>& Cases() {
              d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = 'a\\b'"));
          return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "contains '\\'"}};
        }},
+      {"scenario_name_c1_control",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"a\\u0085b\""));
+         return Invocation{{"run", s, "--no-progress"},
+                           {s, "scenario.name", "control character 0x85"}};
+       }},
+      {"scenario_name_bidi_override",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"a\\u202eb\""));
+         return Invocation{{"run", s, "--no-progress"},
+                           {s, "scenario.name", "invisible character U+202E"}};
+       }},
+      {"scenario_name_option_like",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"-rf\""));
+         return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "starts with '-'"}};
+       }},
       {"validate_out_symlink",
        [](const fs::path& d) {
          Write(d / "mine.json", "the user's\n");
