@@ -46,7 +46,12 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(stratosat_render render/offscreen_context.cc render/frame_renderer.cc
                              render/video_encoder.cc render/render_run.cc)
 target_include_directories(stratosat_render PRIVATE ${OSMESA_INCLUDE_DIR})
-target_link_libraries(stratosat_render PUBLIC stratosat_mujoco PRIVATE ${OSMESA_LIBRARY})
+# libOSMesa is loaded with dlopen at the first render (render/offscreen_context.cc), not linked:
+# with it (and LLVM) linked every start of the program took ~0.1 s more
+get_filename_component(OSMESA_LIBRARY_REAL ${OSMESA_LIBRARY} REALPATH)
+target_compile_definitions(stratosat_render PRIVATE
+                           STRATOSAT_OSMESA_LIBRARY="${OSMESA_LIBRARY_REAL}")
+target_link_libraries(stratosat_render PUBLIC stratosat_mujoco PRIVATE ${CMAKE_DL_LIBS})
 
 add_library(stratosat_cli cli/commands.cc)
 target_link_libraries(stratosat_cli PUBLIC stratosat_sim stratosat_validation stratosat_render)

@@ -64,23 +64,39 @@ class FileOutput {
   std::string path_;
 };
 
-// a render stopped by SIGINT, SIGTERM or SIGHUP
-struct RenderInterrupted : std::runtime_error {
-  RenderInterrupted() : std::runtime_error("interrupted") {}
+// a subcommand stopped by SIGINT, SIGTERM or SIGHUP
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted") {}
 };
+
+void StopIfInterrupted() {
+  if (InterruptRequested()) throw Interrupted();
+}
+
+// JSON text of j; a byte that is not UTF-8 (in a path given by the user) becomes U+FFFD instead of
+// failing the dump after the work is done
+std::string JsonText(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace
 
 nlohmann::json ValidationFigures(const std::string& params_path) {
   const auto t0 = std::chrono::steady_clock::now();
   const Params p = LoadParams(params_path);
-  // 100 seeded random states per set (the foundation issue asks for >= 100)
+  // 100 seeded random states per set (the foundation issue asks for >= 100); a signal is noticed
+  // between the comparisons (each takes a fraction of a second)
   const PointwiseErrors wide = ComparePointwise(p, 100, 0.5, 1);
+  StopIfInterrupted();
   const PointwiseErrors op = ComparePointwise(p, 100, 0.02, 2);
+  StopIfInterrupted();
   // 2000 s open loop, delta = 0.01 rad, from the paper's state tilted by 0.01 rad, RK4 at 0.1 s
   const TrajectoryErrors ol = CompareOpenLoop(p, TiltedStart(), 0.01, 2000.0, 0.1);
+  StopIfInterrupted();
   const PendulumResult pend = PendulumPeriod(p, 1e-4, 2000.0, 0.1);
+  StopIfInterrupted();
   const ConservationResult cons = Conservation(p, 2000.0, 0.1);
+  StopIfInterrupted();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j;
   j["params"] = params_path;
@@ -108,11 +124,26 @@ nlohmann::json ValidationFigures(const std::string& params_path) {
   return j;
 }
 
+namespace {
+
+// exit code 4 and the message for a subcommand that a signal stopped before it wrote anything
+int ReportInterrupted() {
+  std::cerr << "error: " << InterruptMessage() << " (nothing written)\n";
+  return 4;
+}
+
+}  // namespace
+
 int RunValidate(const ValidateOptions& o) {
   FileOutput file(o.out);  // checked before the comparisons run
-  const nlohmann::json j = ValidationFigures(o.params);
-  file.Commit(j.dump(2) + "\n");
-  WriteStandardOutput(j.dump(2) + "\n");
+  try {
+    const nlohmann::json j = ValidationFigures(o.params);
+    StopIfInterrupted();
+    file.Commit(JsonText(j));
+    WriteStandardOutput(JsonText(j));
+  } catch (const Interrupted&) {
+    return ReportInterrupted();
+  }
   return 0;
 }
 
@@ -133,7 +164,7 @@ int RunScenarioCommand(const RunOptions& o) {
     std::cerr << "error: " << r.summary["error"].get<std::string>() << "\n";
   }
   for (const std::string& e : r.errors) std::cerr << "error: " << e << "\n";
-  WriteStandardOutput(r.summary.dump(2) + "\n");
+  WriteStandardOutput(JsonText(r.summary));
   return r.exit_code;
 }
 
@@ -164,10 +195,10 @@ int RunRenderCommand(const RenderCommandOptions& o) {
   const bool closed = !sc.open_loop;
   auto advance = [&](EngineSim&, double t) {
     while (!run.done() && run.time() < t - 0.5 * sc.dt) {
-      if (InterruptRequested()) throw RenderInterrupted();
+      StopIfInterrupted();
       run.Step();
     }
-    if (InterruptRequested()) throw RenderInterrupted();
+    StopIfInterrupted();
   };
   auto overlay = [&](EngineSim& sim) {
     const State s = sim.GetState();
@@ -207,6 +238,7 @@ int RunExport(const ExportOptions& o) {
   FileOutput file(o.out);  // checked before the parameters are read
   const Params p = LoadParams(o.params);
   const std::string xml = BuildMjcf(p);
+  if (InterruptRequested()) return ReportInterrupted();
   if (o.out.empty()) {
     WriteStandardOutput(xml);
   } else {

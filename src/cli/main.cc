@@ -13,7 +13,15 @@
 //
 // SIGPIPE and SIGXFSZ are ignored: a write to a closed pipe or beyond the file-size limit (ulimit
 // -f) then fails with EPIPE or EFBIG, which is reported (exit 5), instead of killing the program.
+// SIGINT, SIGTERM and SIGHUP are caught from the start of main (sim/interrupt.h) for every
+// subcommand: each ends with exit code 4 and writes nothing half-done.
+//
+// Every option's value must be non-empty: `--out ''` is an error, not the default.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -22,9 +30,37 @@
 #include "cli/commands.h"
 #include "io/input_error.h"
 #include "io/output_error.h"
+#include "sim/interrupt.h"
+
+namespace {
+
+// A closed standard stream (`>&-`) would be reused by the first file opened, so a message meant
+// for stderr could land in an output file. Each closed one is held by /dev/null opened in the
+// direction it cannot be used in: writes to a closed stdout still fail (EBADF, exit 5), as before.
+void HoldClosedStandardStreams() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int held = open("/dev/null", fd == 0 ? O_WRONLY : O_RDONLY);
+    if (held >= 0 && held != fd) {
+      dup2(held, fd);
+      close(held);
+    }
+  }
+}
+
+// an option given with an empty value ("--out ''") is refused instead of meaning its default
+const CLI::Validator kNonEmpty(
+    [](std::string& value) { return value.empty() ? std::string("is empty") : std::string(); }, "",
+    "non-empty");
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace stratosat;
+  // first: a signal from here on ends the program with exit code 4 (sim/interrupt.h)
+  ScopedInterruptHandler interrupt_handler;
+  UnblockInterruptSignals();  // one pending since the start is handled now
+  HoldClosedStandardStreams();
   std::signal(SIGPIPE, SIG_IGN);
   std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"stratosat: stratospheric satellite simulator (Xu & Huo 2014)"};
@@ -77,6 +113,12 @@ int main(int argc, char** argv) {
   exp->add_option("--params", eo.params, "parameter file (TOML)");
   exp->add_option("--out", eo.out, "output file (default: standard output)");
 
+  // every value non-empty: the options' and the positional scenario file's (flags take none)
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* opt : sub->get_options()) {
+      if (opt->get_items_expected_min() > 0) opt->check(kNonEmpty);
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

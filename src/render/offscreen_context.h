@@ -3,8 +3,10 @@
 //
 // MuJoCo 2.2.2 renders into its own offscreen framebuffer object (mjFB_OFFSCREEN, sized by the
 // model's <visual><global offwidth offheight>), so the OSMesa buffer bound here only has to exist;
-// it is kept small. MuJoCo's GL loader finds OSMesaGetProcAddress in the process (this library
-// links libOSMesa), so mjr_makeContext works once a context of this class is current.
+// it is kept small. libOSMesa is loaded (dlopen, RTLD_GLOBAL) when the first context is made, not
+// linked, so programs that never render start without it and LLVM; MuJoCo's GL loader then finds
+// OSMesaGetProcAddress in the process, so mjr_makeContext works once a context of this class is
+// current.
 //
 // An OpenGL context is current in one thread at a time: create, use and destroy it in one thread.
 // Mesa's llvmpipe rasterizes with LP_NUM_THREADS worker threads (default: one per core).
@@ -18,7 +20,8 @@ namespace stratosat {
 class OffscreenContext {
  public:
   // creates an RGBA context with a 24-bit depth and 8-bit stencil buffer bound to a width x height
-  // client buffer [pixels] and makes it current; throws std::runtime_error when OSMesa fails
+  // client buffer [pixels] and makes it current; throws std::runtime_error when OSMesa cannot be
+  // loaded or fails
   explicit OffscreenContext(int width = 64, int height = 64);
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;

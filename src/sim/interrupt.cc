@@ -21,6 +21,7 @@ static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a
 std::mutex g_mutex;
 int g_scopes = 0;
 struct sigaction g_previous[kCount];
+bool g_installed[kCount];  // false: left as it was (a SIGHUP ignored by nohup)
 
 extern "C" void OnSignal(int sig) {
   int none = 0;
@@ -37,13 +38,26 @@ ScopedInterruptHandler::ScopedInterruptHandler() {
   sa.sa_handler = OnSignal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;  // writes and waits go on; the loops see the flag
-  for (int i = 0; i < kCount; ++i) sigaction(kSignals[i], &sa, &g_previous[i]);
+  for (int i = 0; i < kCount; ++i) {
+    sigaction(kSignals[i], nullptr, &g_previous[i]);
+    g_installed[i] = !(kSignals[i] == SIGHUP && g_previous[i].sa_handler == SIG_IGN);
+    if (g_installed[i]) sigaction(kSignals[i], &sa, nullptr);
+  }
 }
 
 ScopedInterruptHandler::~ScopedInterruptHandler() {
   std::lock_guard<std::mutex> lock(g_mutex);
   if (--g_scopes > 0) return;
-  for (int i = 0; i < kCount; ++i) sigaction(kSignals[i], &g_previous[i], nullptr);
+  for (int i = 0; i < kCount; ++i) {
+    if (g_installed[i]) sigaction(kSignals[i], &g_previous[i], nullptr);
+  }
+}
+
+void UnblockInterruptSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  for (const int sig : kSignals) sigaddset(&set, sig);
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
 }
 
 bool InterruptRequested() { return g_signal.load() != 0; }

@@ -125,6 +125,9 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
       if (InterruptRequested()) {
         status = "interrupted";
         error = std::string(InterruptMessage()) + " at t = " + std::to_string(run.time()) + " s";
+        // interrupted before the first step (during the set-up): the initial state is still the
+        // first row, as for a run of no steps (the metrics stay null: nothing was simulated)
+        if (run.steps_taken() == 0) write_row(run.FinalSample());
         break;
       }
       const long k = run.steps_taken();
@@ -211,7 +214,8 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   std::unique_ptr<AtomicFile> js;
   try {
     js = std::make_unique<AtomicFile>(summary_path, WriteThrough::kRefuse);
-    js->Write(r.summary.dump(2) + "\n");
+    // a byte of a path that is not UTF-8 becomes U+FFFD (the dump would fail otherwise)
+    js->Write(r.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     js->Finish();
   } catch (const OutputError& e) {
     r.errors.push_back(e.what());

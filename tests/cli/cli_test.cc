@@ -44,6 +44,8 @@ struct CliEnv {
   rlim_t file_size_limit = RLIM_INFINITY;  // ulimit -f [bytes]
   bool own_process_group = false;  // it leads a process group; signals go to the whole group
   std::string stdout_path;         // its standard output instead of a capture file
+  int blocked_signal = 0;          // blocked when it starts (a signal sent is pending until main)
+  std::vector<int> closed_fds;     // standard streams closed when it starts (`>&-`)
 };
 
 // a started program, its output captured in files of a separate temporary folder (so cwd holds
@@ -82,13 +84,21 @@ CliProcess StartCli(const std::vector<std::string>& args, const fs::path& cwd,
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
 
+  // a blocked signal is blocked from the fork on (the child inherits the mask), so one sent at
+  // once is pending in it
+  sigset_t blocked, old_mask;
+  sigemptyset(&blocked);
+  if (how.blocked_signal != 0) sigaddset(&blocked, how.blocked_signal);
+  pthread_sigmask(SIG_BLOCK, &blocked, &old_mask);
   p.pid = fork();
+  if (p.pid != 0) pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   if (p.pid == 0) {
     // child: only async-signal-safe calls until exec
     const int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(127);
     if (how.own_process_group) setpgid(0, 0);
+    for (const int fd : how.closed_fds) close(fd);
     if (how.file_size_limit != RLIM_INFINITY) {
       const rlimit lim = {how.file_size_limit, how.file_size_limit};
       setrlimit(RLIMIT_FSIZE, &lim);
@@ -478,6 +488,37 @@ const std::vector<CliCase>& Cases() {
          const std::string s = WriteScenario(
              d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"-rf\""));
          return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "starts with '-'"}};
+       }},
+      {"run_out_empty",
+       [](const fs::path& d) {
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", ""},
+                           {"--out: is empty"}};
+       }},
+      {"run_engine_empty",
+       [](const fs::path& d) {
+         auto args = RunArgs(WriteScenario(d, ShortScenario()), d);
+         args.insert(args.end(), {"--engine", ""});
+         return Invocation{args, {"--engine: is empty"}};
+       }},
+      {"run_scenario_empty",
+       [](const fs::path&) {
+         return Invocation{{"run", ""}, {"scenario: is empty"}};
+       }},
+      {"render_out_empty",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--out", ""}, {"--out: is empty"});
+       }},
+      {"render_fps_empty",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--fps", ""}, {"--fps: is empty"});
+       }},
+      {"validate_out_empty",
+       [](const fs::path&) {
+         return Invocation{{"validate", "--out", ""}, {"--out: is empty"}};
+       }},
+      {"export_out_empty",
+       [](const fs::path&) {
+         return Invocation{{"export-mjcf", "--out", ""}, {"--out: is empty"}};
        }},
       {"validate_out_symlink",
        [](const fs::path& d) {
@@ -1127,6 +1168,70 @@ TEST(CliTest, RenderInterruptedThroughTheProcessGroup) { CheckRenderInterrupted(
 TEST(CliTest, RenderTerminatedThroughTheProcessGroup) { CheckRenderInterrupted(SIGTERM, true); }
 
 TEST(CliTest, RenderHungUp) { CheckRenderInterrupted(SIGHUP, false); }
+
+// a SIGINT sent at once, while the program is still being loaded (blocked until main, as it would
+// otherwise have to be sent in the few milliseconds before main): every subcommand ends with
+// exit code 4 and the interrupted message, not killed by the signal; validate and export-mjcf
+// write nothing, run writes its initial state (status "interrupted")
+TEST(CliTest, SignalDuringStartUpEndsEverySubcommandWithExitCode4) {
+  const fs::path dir = TempDir("cli_early_signal");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.blocked_signal = SIGINT;
+  const std::vector<std::vector<std::string>> commands = {
+      {"export-mjcf", "--out", (dir / "m.xml").string()},
+      {"validate", "--out", (dir / "v.json").string()},
+      {"render", s, "--out", (dir / "v.mp4").string(), "--size", "160x120", "--no-progress"},
+      {"run", s, "--no-progress", "--out", (dir / "out").string()}};
+  for (const auto& args : commands) {
+    SCOPED_TRACE(args[0]);
+    if (args[0] == "render" && !HaveProgram("ffmpeg")) continue;
+    const CliProcess p = StartCli(args, dir, how);
+    SignalCli(p, SIGINT);
+    const CliResult r = WaitCli(p);
+    EXPECT_EQ(r.term_signal, 0) << "killed by the signal";
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find("interrupted by SIGINT"), std::string::npos) << r.err;
+    if (args[0] == "run") {
+      EXPECT_EQ(ReadJson(dir / "out" / "summary.json")["status"], "interrupted");
+      EXPECT_EQ(ReadJson(dir / "out" / "summary.json")["timeseries_rows"], 1);
+    } else {
+      EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// a path that is not UTF-8 (Linux paths are bytes): recorded in summary.json with U+FFFD in place
+// of the bytes, instead of failing the JSON after the whole run (it was "internal error", exit 1)
+TEST(CliTest, PathsThatAreNotUtf8AreRecordedWithReplacementCharacters) {
+  const fs::path dir = TempDir("cli_bytes");
+  const std::string s = WriteScenario(dir, ShortScenario(), "s\xff.toml");
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = ReadJson(dir / "out" / "summary.json");
+  EXPECT_EQ(j["scenario"], (dir / "s\xef\xbf\xbd.toml").string());
+  EXPECT_EQ(nlohmann::json::parse(r.out), j);
+  fs::remove_all(dir);
+}
+
+// closed standard streams (`>&-`) are not reused by the output files: the pair stays one run's,
+// and a closed stdout is still an output error (exit 5) after the results are written
+TEST(CliTest, ClosedStandardStreamsAreNotTakenByOutputs) {
+  if (!HaveProgram("sha256sum")) GTEST_SKIP() << "sha256sum not installed";
+  const fs::path dir = TempDir("cli_closed_streams");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.closed_fds = {0, 1, 2};
+  const CliResult r = RunCli(RunArgs(s, dir), dir, 0, {}, std::chrono::milliseconds(0), how);
+  EXPECT_EQ(r.term_signal, 0);
+  EXPECT_EQ(r.exit_code, 5);  // the summary could not go to the closed stdout
+  const fs::path out = dir / "out";
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  EXPECT_EQ(ReadJson(out / "summary.json")["timeseries_sha256"], Sha256sum(out / "timeseries.csv"));
+  EXPECT_EQ(ReadText((out / "timeseries.csv").string()).substr(0, 4), "t_s,");
+  fs::remove_all(dir);
+}
 
 TEST(CliTest, TwoRendersIntoOneFileBothGiveADecodableVideo) {
   if (!HaveProgram("ffmpeg") || !HaveProgram("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe missing";

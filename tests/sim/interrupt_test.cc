@@ -140,5 +140,45 @@ TEST_F(InterruptTest, ManyThreadsBeginningAndEndingLeaveTheHandlersAsTheyWere) {
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) EXPECT_EQ(Current(sig), TestHandler) << sig;
 }
 
+TEST_F(InterruptTest, SighupIgnoredByNohupStaysIgnored) {
+  std::signal(SIGHUP, SIG_IGN);  // as nohup leaves it for the program
+  {
+    ScopedInterruptHandler scope;
+    EXPECT_EQ(Current(SIGHUP), SIG_IGN);
+    std::raise(SIGHUP);
+    EXPECT_FALSE(InterruptRequested()) << "a nohup run stopped by its terminal closing";
+  }
+  EXPECT_EQ(Current(SIGHUP), SIG_IGN);
+}
+
+TEST_F(InterruptTest, IgnoredSigintIsStillCaught) {
+  // a shell script's background job starts with SIGINT ignored; `kill -INT` must still end it
+  std::signal(SIGINT, SIG_IGN);
+  {
+    ScopedInterruptHandler scope;
+    EXPECT_NE(Current(SIGINT), SIG_IGN);
+    std::raise(SIGINT);
+    EXPECT_TRUE(InterruptRequested());
+  }
+  EXPECT_EQ(Current(SIGINT), SIG_IGN);  // as it was before
+}
+
+TEST_F(InterruptTest, SignalPendingWhileBlockedIsHandledWhenUnblocked) {
+  // a signal that arrived while the parent had it blocked (the mask is inherited across exec)
+  sigset_t term, old;
+  sigemptyset(&term);
+  sigaddset(&term, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &term, &old);
+  std::raise(SIGTERM);  // pending, not delivered
+  {
+    ScopedInterruptHandler scope;
+    EXPECT_FALSE(InterruptRequested());
+    UnblockInterruptSignals();  // a pending unblocked signal is delivered before this returns
+    EXPECT_TRUE(InterruptRequested());
+    EXPECT_EQ(InterruptSignal(), SIGTERM);
+  }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+}
+
 }  // namespace
 }  // namespace stratosat
