@@ -1,12 +1,16 @@
 #include "cli/commands.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -46,8 +50,12 @@ void NoteRemoved(const std::vector<std::string>& removed) {
 // written at the end, so a signal during the work (validate takes seconds) leaves nothing behind
 class FileOutput {
  public:
-  explicit FileOutput(const std::string& path) : path_(path) {
+  // inputs: the files the command reads, with their roles; the output must be none of them
+  FileOutput(const std::string& path,
+             const std::vector<std::pair<std::string, std::string>>& inputs)
+      : path_(path) {
     if (path.empty()) return;
+    for (const auto& [input, role] : inputs) CheckNotAnInput(path, input, role);
     if (CheckOutputTarget(path) != TargetKind::kDevice) {
       TempFile probe(path);
       NoteRemoved(probe.stale_removed());
@@ -135,7 +143,7 @@ int ReportInterrupted() {
 }  // namespace
 
 int RunValidate(const ValidateOptions& o) {
-  FileOutput file(o.out);  // checked before the comparisons run
+  FileOutput file(o.out, {{o.params, "the parameter file"}});  // checked before the work
   try {
     const nlohmann::json j = ValidationFigures(o.params);
     StopIfInterrupted();
@@ -187,8 +195,23 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     throw InputError("ffmpeg", "", "the program was not found on PATH; it encodes the video",
                      "install it, e.g. `apt-get install ffmpeg`");
   }
-  if (o.out.empty()) EnsureDirectory("out/" + sc.name);  // the default folder, as `run` makes it
+  // the default folder, as `run` makes it; removed again when the render leaves it empty
+  struct CreatedFolders {
+    std::vector<std::string> list;
+    ~CreatedFolders() { RemoveEmptyFolders(list); }
+  } created;
+  if (o.out.empty()) created.list = EnsureDirectory("out/" + sc.name);
   CheckOutputTarget(ro.out, WriteThrough::kRefuse);
+  CheckNotAnInput(ro.out, sc.path, "the scenario file");
+  CheckNotAnInput(ro.out, sc.params_path, "the parameter file");
+  CheckNotAnInput(ro.out, sc.mjcf_path, "the scenario's MJCF");
+  // an MP4 under any other name would replace a file of another kind (a scenario, notes)
+  std::string ext = std::filesystem::path(ro.out).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".mp4") {
+    throw InputError(ro.out, "", "is not named as an MP4 video",
+                     "a file name ending in .mp4, e.g. out/video.mp4");
+  }
   NoteRemoved(RemoveStaleTemps(ro.out));
   ScenarioRun run(sc, "mujoco");
   const Trajectory& traj = sc.trajectory;
@@ -235,7 +258,7 @@ int RunRenderCommand(const RenderCommandOptions& o) {
 }
 
 int RunExport(const ExportOptions& o) {
-  FileOutput file(o.out);  // checked before the parameters are read
+  FileOutput file(o.out, {{o.params, "the parameter file"}});  // checked before the work
   const Params p = LoadParams(o.params);
   const std::string xml = BuildMjcf(p);
   if (InterruptRequested()) return ReportInterrupted();

@@ -2,7 +2,9 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <linux/fs.h>
 #include <sys/file.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -78,8 +80,10 @@ std::string KindName(mode_t m) {
   return "special file";
 }
 
+}  // namespace
+
 // an error of creating a file in dir for target: the user's (exit 2) or the system's (exit 5)
-[[noreturn]] void ThrowCreateError(const std::string& target, const std::string& dir, int e) {
+void ThrowCreateError(const std::string& target, const std::string& dir, int e) {
   switch (e) {
     case ENOENT: {
       struct stat st;
@@ -101,9 +105,26 @@ std::string KindName(mode_t m) {
                        "a folder you can write to");
     case ENAMETOOLONG:
       throw InputError(target, "", "the name is too long: " + Errno(e));
+    case ELOOP:
+      throw InputError(target, "", "a symbolic link in the way: " + Errno(e),
+                       "a path without links in place of files");
     default:
       throw OutputError(target, "cannot create a file in " + dir + ": " + Errno(e));
   }
+}
+
+namespace {
+
+// true when the regular file at path is immutable or append-only (chattr +i, +a): no rename can
+// replace it, so an output of that name is refused before the work instead of failing after it
+bool Unreplaceable(const std::string& path) {
+  const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return false;
+  int flags = 0;
+  const bool stuck =
+      ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0 && (flags & (FS_IMMUTABLE_FL | FS_APPEND_FL)) != 0;
+  close(fd);
+  return stuck;
 }
 
 void FsyncFolder(const std::string& dir) {
@@ -133,11 +154,38 @@ TargetKind CheckOutputTarget(const std::string& path, WriteThrough wt) {
   struct stat st;
   if (lstat(path.c_str(), &st) == 0) {
     if (S_ISLNK(st.st_mode)) {
-      throw InputError(path, "", "is a symbolic link; an output never replaces or follows a link",
-                       "a regular file or a new name");
+      // a link to a character device or a FIFO (/dev/stdout, /dev/fd/1, /proc/self/fd/2) is
+      // written through where devices are: the link stays, and no file behind it is modified
+      struct stat target;
+      const bool reaches = stat(path.c_str(), &target) == 0;
+      const bool loop = !reaches && errno == ELOOP;
+      if (reaches && wt == WriteThrough::kAllow &&
+          (S_ISCHR(target.st_mode) || S_ISFIFO(target.st_mode))) {
+        return TargetKind::kDevice;
+      }
+      const std::string to = loop                      ? "in a loop of links"
+                             : !reaches                ? "to nothing"
+                             : S_ISREG(target.st_mode) ? "to a file"
+                             : S_ISDIR(target.st_mode) ? "to a folder"
+                                                       : "";
+      throw InputError(path, "",
+                       "is a symbolic link" + (to.empty() ? "" : " " + to) +
+                           "; an output never replaces a link or writes to a file through one",
+                       wt == WriteThrough::kAllow
+                           ? "a regular file or a new name; a link to a character device or a "
+                             "FIFO is written through"
+                           : "a regular file or a new name");
     }
     if (S_ISDIR(st.st_mode)) throw InputError(path, "", "is a folder", "a file name");
-    if (S_ISREG(st.st_mode)) return TargetKind::kRegular;
+    if (S_ISREG(st.st_mode)) {
+      if (Unreplaceable(path)) {
+        throw InputError(path, "",
+                         "is immutable or append-only (chattr +i or +a): it cannot be "
+                         "replaced",
+                         "a file that can be replaced, or a new name");
+      }
+      return TargetKind::kRegular;
+    }
     const bool device = S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode);
     if (device && wt == WriteThrough::kAllow) return TargetKind::kDevice;
     throw InputError(path, "", "is a " + KindName(st.st_mode) + ", not a regular file",
@@ -161,6 +209,18 @@ TargetKind CheckOutputTarget(const std::string& path, WriteThrough wt) {
   if (e == ENOTDIR) ThrowCreateError(path, dir, ENOTDIR);
   if (e == ENAMETOOLONG) ThrowCreateError(path, dir, ENAMETOOLONG);
   throw InputError(path, "", "cannot be reached: " + Errno(e));
+}
+
+void CheckNotAnInput(const std::string& output, const std::string& input, const std::string& role) {
+  if (output.empty() || input.empty()) return;
+  struct stat o, i;
+  // the output's own entry (a link is refused elsewhere), the input wherever it leads
+  if (lstat(output.c_str(), &o) != 0 || stat(input.c_str(), &i) != 0) return;
+  if (o.st_dev == i.st_dev && o.st_ino == i.st_ino && S_ISREG(o.st_mode)) {
+    throw InputError(output, "",
+                     "is " + role + " (" + input + "); an output never replaces an input",
+                     "another name for the output");
+  }
 }
 
 std::string TempPrefix(const std::string& target) {
@@ -254,7 +314,8 @@ void TempFile::RenameTo(const std::string& target) {
 AtomicFile::AtomicFile(const std::string& path, WriteThrough wt) : path_(path) {
   if (CheckOutputTarget(path, wt) == TargetKind::kDevice) {
     // O_NONBLOCK: a FIFO without a reader fails at once (ENXIO) instead of waiting forever
-    fd_ = open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+    // no O_NOFOLLOW: a link to a device is written through (the device is checked below)
+    fd_ = open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
     if (fd_ < 0) {
       const int e = errno;
       if (e == ENXIO) {
@@ -359,25 +420,90 @@ void AtomicFile::CommitTo(const std::string& target) {
   committed_ = true;
 }
 
-void EnsureDirectory(const std::string& dir) {
+namespace {
+
+[[noreturn]] void RefuseFolder(const std::string& dir, const std::string& problem,
+                               const std::string& accepted = "") {
+  throw InputError(dir, "", "cannot create output folder: " + problem, accepted);
+}
+
+}  // namespace
+
+std::vector<std::string> EnsureDirectory(const std::string& dir) {
   struct stat st;
   if (stat(dir.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) return;
-    throw InputError(dir, "",
-                     "cannot create output folder: a " +
-                         std::string(S_ISREG(st.st_mode) ? "file" : "special file") +
-                         " of that name exists",
-                     "a folder or a new name");
+    if (S_ISDIR(st.st_mode)) return {};
+    RefuseFolder(
+        dir,
+        "a " + std::string(S_ISREG(st.st_mode) ? "file" : "special file") + " of that name exists",
+        "a folder or a new name");
   }
   if (lstat(dir.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
-    throw InputError(dir, "", "cannot create output folder: it is a symbolic link to nothing",
-                     "a folder, a link to a folder, or a new name");
+    RefuseFolder(
+        dir, errno == ELOOP ? "it is a loop of symbolic links" : "it is a symbolic link to nothing",
+        "a folder, a link to a folder, or a new name");
   }
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "", "cannot create output folder: " + ec.message());
+  // one folder at a time, outermost first, so the ones created are known (a run that leaves
+  // nothing in them removes them again: RemoveEmptyFolders) and each error names its folder
+  std::vector<std::string> created;
+  std::filesystem::path so_far;
+  for (const std::filesystem::path& part : std::filesystem::path(dir)) {
+    so_far /= part;
+    const std::string f = so_far.string();
+    if (part.empty() || part == "." || part == ".." || part == so_far.root_path()) continue;
+    if (stat(f.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) RefuseFolder(dir, f + " is not a folder", "a path of folders");
+      continue;
+    }
+    if (errno != ENOENT) {
+      const int e = errno;
+      if (e == ENOTDIR)
+        RefuseFolder(dir, f + ": a part of it is not a folder", "a path of folders");
+      if (e == ELOOP) RefuseFolder(dir, f + ": " + Errno(e));
+      if (e == ENAMETOOLONG) RefuseFolder(dir, "the name is too long: " + Errno(e));
+      RefuseFolder(dir, f + " cannot be reached: " + Errno(e));
+    }
+    if (lstat(f.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+      RefuseFolder(dir, f + " is a symbolic link to nothing",
+                   "a folder, a link to a folder, or a new name");
+    }
+    if (mkdir(f.c_str(), 0777) != 0) {
+      const int e = errno;
+      if (e == EEXIST && stat(f.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) continue;  // a race
+      RemoveEmptyFolders(created);
+      const std::string parent = so_far.has_parent_path() ? so_far.parent_path().string() : ".";
+      switch (e) {
+        case EACCES:
+        case EPERM:
+        case EROFS:
+          RefuseFolder(dir, "the folder " + parent + " is not writable: " + Errno(e),
+                       "a folder you can write to");
+        case ENOENT:  // procfs: the folder is there but takes no new folder
+          RefuseFolder(dir, "no folder can be created in " + parent + ": " + Errno(e),
+                       "a folder you can write to");
+        case ENOTDIR:
+          RefuseFolder(dir, parent + " is not a folder", "a path of folders");
+        case ENAMETOOLONG:
+          RefuseFolder(dir, "the name is too long: " + Errno(e));
+        case EEXIST:
+          RefuseFolder(dir, f + " exists and is not a folder", "a folder or a new name");
+        default:  // no space, no inodes, quota, I/O error: the system's, not the user's
+          throw OutputError(dir, "cannot create the folder " + f + ": " + Errno(e));
+      }
+    }
+    created.push_back(f);
+  }
   if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-    throw InputError(dir, "", "cannot create output folder");
+    RemoveEmptyFolders(created);
+    RefuseFolder(dir, Errno(errno));
+  }
+  return created;
+}
+
+void RemoveEmptyFolders(const std::vector<std::string>& folders) {
+  // innermost first; a folder that holds anything stays (rmdir refuses it), and so do its parents
+  for (auto it = folders.rbegin(); it != folders.rend(); ++it) {
+    if (rmdir(it->c_str()) != 0) return;
   }
 }
 

@@ -2,7 +2,11 @@
 // write error at the write that fails.
 //
 // The rules for an output path P (every output of the program follows them):
-//  - P a symbolic link: refused (InputError): a link is neither replaced nor written through.
+//  - P a symbolic link: refused (InputError): a link is never replaced, and no file is written
+//    through one. With WriteThrough::kAllow a link to a character device or FIFO (/dev/stdout,
+//    /dev/fd/1) is written through like the device itself.
+//  - P a regular file that is immutable or append-only (chattr +i, +a): refused (InputError), as
+//    no rename can replace it.
 //  - P a folder: refused (InputError "is a folder").
 //  - P's folder missing, not a folder, or not writable: refused (InputError naming the cause).
 //  - P a character device or a FIFO (/dev/null, /dev/stdout, a named pipe): written through, i.e.
@@ -40,6 +44,11 @@ enum class TargetKind { kAbsent, kRegular, kDevice };  // kDevice: a character d
 // character device or FIFO (or any special file with kRefuse), a path with no file name, and for
 // P's folder missing or not a folder
 TargetKind CheckOutputTarget(const std::string& path, WriteThrough wt = WriteThrough::kAllow);
+
+// throws InputError when output names the file input is (the same file through any name, link or
+// hard link): an output never replaces an input of the command. role names the input ("the
+// scenario file"). Nothing is checked when either does not exist.
+void CheckNotAnInput(const std::string& output, const std::string& input, const std::string& role);
 
 // "." + the file name of target (at most 200 bytes of it) + ".stratosat-tmp-"; a temporary file
 // of target is this prefix + 6 random letters or digits, in target's folder
@@ -123,8 +132,19 @@ class AtomicFile {
   bool intact_ = true, finished_ = false, committed_ = false;
 };
 
-// creates the folder (and parents) if needed; throws InputError naming the cause when impossible
-void EnsureDirectory(const std::string& dir);
+// creates the folder (and parents) if needed and returns the folders it created, outermost first;
+// throws InputError naming the cause when impossible (a file in the way, a folder that is not
+// writable or takes no folder), OutputError for the system's failures (no space, no inodes, I/O)
+std::vector<std::string> EnsureDirectory(const std::string& dir);
+
+// removes the folders (EnsureDirectory's list) that are empty, innermost first: a command that
+// created its output folder and then wrote nothing leaves no empty folder behind
+void RemoveEmptyFolders(const std::vector<std::string>& folders);
+
+// throws the error of creating a file for target in dir that failed with errno e: InputError for
+// the user's causes (missing folder, not a folder, not writable, name too long, a link in the
+// way), OutputError for the system's (no space, no inodes, I/O error)
+[[noreturn]] void ThrowCreateError(const std::string& target, const std::string& dir, int e);
 
 // the folder of path ("." when it has none)
 std::string ParentFolder(const std::string& path);

@@ -37,36 +37,60 @@ bool SameFile(int fd, const std::string& path) {
 
 OutputFolder::OutputFolder(const std::string& dir)
     : dir_(dir), lock_path_((std::filesystem::path(dir) / kLockName).string()) {
-  EnsureDirectory(dir);
+  created_ = EnsureDirectory(dir);
+  try {
+    Lock();
+  } catch (...) {
+    RemoveEmptyFolders(created_);
+    throw;
+  }
+}
+
+void OutputFolder::Lock() {
   // the owner removes the lock file before it unlocks: a file that is locked but no longer (or
   // not yet again) at the path was another run's; open it anew
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const int fd = open(lock_path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    // O_NONBLOCK: a FIFO in its place is not waited on; O_NOFOLLOW: a link is not followed
+    const int fd =
+        open(lock_path_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK, 0644);
     if (fd < 0) {
       const int e = errno;
-      if (e == EACCES || e == EPERM || e == EROFS) {
-        throw InputError(dir, "", "the output folder is not writable: " + std::string(strerror(e)),
-                         "a folder you can write to");
-      }
       if (e == ELOOP) {
         throw InputError(lock_path_, "", "is a symbolic link", "remove it: it is the run's lock");
       }
       if (e == EISDIR) throw InputError(lock_path_, "", "is a folder", "remove it");
-      throw OutputError(dir, "cannot create the lock file " + lock_path_ + ": " + strerror(e));
+      if (e == EACCES || e == EPERM || e == EROFS) {
+        throw InputError(dir_, "", "the output folder is not writable: " + std::string(strerror(e)),
+                         "a folder you can write to");
+      }
+      ThrowCreateError(lock_path_, dir_, e);
+    }
+    // only a lock file of ours is taken over: a regular file with one name, empty or holding a
+    // process id. Anything else there is not ours to truncate or remove (a user's file, a hard
+    // link to another file, a device node, a FIFO)
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 || st.st_size > 32 ||
+        (st.st_size > 0 && LockOwner(fd).empty())) {
+      const std::string what = !S_ISREG(st.st_mode) ? "is not a regular file"
+                               : st.st_nlink != 1   ? "has other names (hard links)"
+                                                    : "holds data other than a process id";
+      close(fd);
+      throw InputError(lock_path_, "", what + "; it is not a stratosat lock file and is left alone",
+                       "move it away: stratosat keeps its lock there while a run writes");
     }
     if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
       const int e = errno;
       if (e == EWOULDBLOCK) {
         const std::string pid = LockOwner(fd);
         close(fd);
-        throw InputError(dir, "",
+        throw InputError(dir_, "",
                          "another stratosat run " +
                              (pid.empty() ? std::string("") : "(process " + pid + ") ") +
                              "is writing into this folder",
                          "a folder no other run is using; or wait until that run has ended");
       }
       close(fd);
-      throw OutputError(dir, "cannot lock " + lock_path_ + ": " + strerror(e));
+      throw OutputError(dir_, "cannot lock " + lock_path_ + ": " + strerror(e));
     }
     if (!SameFile(fd, lock_path_)) {
       close(fd);
@@ -79,13 +103,16 @@ OutputFolder::OutputFolder(const std::string& dir)
     lock_fd_ = fd;
     return;
   }
-  throw OutputError(dir, "cannot lock " + lock_path_ + ": it keeps being replaced");
+  throw OutputError(dir_, "cannot lock " + lock_path_ + ": it keeps being replaced");
 }
 
 OutputFolder::~OutputFolder() {
-  if (lock_fd_ < 0) return;
-  unlink(lock_path_.c_str());
-  close(lock_fd_);
+  if (lock_fd_ >= 0) {
+    unlink(lock_path_.c_str());
+    close(lock_fd_);
+  }
+  // a folder this run created and left empty (it was refused, or wrote nothing) goes again
+  RemoveEmptyFolders(created_);
 }
 
 std::string OutputFolder::Path(const std::string& name) const {

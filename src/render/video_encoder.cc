@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -35,16 +37,72 @@ std::string ShellQuote(const std::string& s) {
 
 }  // namespace
 
+namespace {
+
+// a regular file that may be executed (a folder has the x bit too, but cannot be)
+bool IsProgram(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(path.c_str(), X_OK) == 0;
+}
+
+uint64_t BigEndian(const unsigned char* b, int n) {
+  uint64_t v = 0;
+  for (int i = 0; i < n; ++i) v = (v << 8) | b[i];
+  return v;
+}
+
+}  // namespace
+
 std::string FindProgram(const std::string& name) {
-  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
+  if (name.find('/') != std::string::npos) return IsProgram(name) ? name : "";
   const char* path = std::getenv("PATH");
   std::stringstream dirs(path ? path : "/usr/local/bin:/usr/bin:/bin");
   std::string dir;
   while (std::getline(dirs, dir, ':')) {
     const std::string p = (dir.empty() ? "." : dir) + "/" + name;
-    if (access(p.c_str(), X_OK) == 0) return p;
+    if (IsProgram(p)) return p;
   }
   return "";
+}
+
+std::string Mp4Problem(int fd) {
+  // ISO/IEC 14496-12 section 4.2: the file is a sequence of boxes, each [size:4][type:4] with
+  // size 1 meaning a 64-bit size follows and 0 meaning "to the end of the file"
+  struct stat st;
+  if (fstat(fd, &st) != 0) return std::string("cannot be read: ") + std::strerror(errno);
+  const uint64_t end = static_cast<uint64_t>(st.st_size);
+  if (end == 0) return "is empty";
+  uint64_t at = 0;
+  bool ftyp = false, moov = false, mdat = false;
+  while (at < end) {
+    unsigned char h[16];
+    if (end - at < 8 || pread(fd, h, 8, static_cast<off_t>(at)) != 8) {
+      return "ends inside a box header at byte " + std::to_string(at);
+    }
+    uint64_t size = BigEndian(h, 4), header = 8;
+    const std::string type(reinterpret_cast<const char*>(h + 4), 4);
+    if (size == 1) {
+      if (end - at < 16 || pread(fd, h + 8, 8, static_cast<off_t>(at + 8)) != 8) {
+        return "ends inside a box header at byte " + std::to_string(at);
+      }
+      size = BigEndian(h + 8, 8);
+      header = 16;
+    } else if (size == 0) {
+      size = end - at;
+    }
+    if (size < header || size > end - at) {
+      return "is cut short: its \"" + type + "\" box at byte " + std::to_string(at) + " needs " +
+             std::to_string(size) + " bytes, " + std::to_string(end - at) + " are there";
+    }
+    if (at == 0 && type != "ftyp") return "does not begin with an ftyp box";
+    ftyp |= type == "ftyp";
+    moov |= type == "moov";
+    mdat |= type == "mdat";
+    at += size;
+  }
+  if (!moov) return "has no moov box (the index of the frames)";
+  if (!mdat) return "has no mdat box (the frames)";
+  return ftyp ? "" : "has no ftyp box";
 }
 
 void WriteImage(const std::string& path, const unsigned char* rgb, int width, int height,
@@ -165,6 +223,14 @@ void VideoEncoder::Close() {
                                       std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
                                       "; its message, if any, is above)";
     throw OutputError(out_, "ffmpeg " + how);
+  }
+  // ffmpeg may exit 0 after failing to write the end of the file (a file-size limit hit while
+  // writing the trailer is only logged): the file is checked to be a whole MP4 before it is used
+  const std::string problem = Mp4Problem(tmp_->fd());
+  if (!problem.empty()) {
+    tmp_->Remove();
+    throw OutputError(out_, "ffmpeg reported success, but the video it wrote " + problem +
+                                " (its message, if any, is above)");
   }
   // ffmpeg wrote through its own descriptor; syncing ours syncs the same file
   if (fsync(tmp_->fd()) != 0) {

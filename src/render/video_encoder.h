@@ -2,7 +2,8 @@
 //
 // ffmpeg writes a temporary file beside OUT, unique to this encoder (io/atomic_file.h: TempFile,
 // ".NAME.stratosat-tmp-XXXXXX", created exclusively and locked), so two renders into one OUT never
-// share it; Close() waits for ffmpeg and renames the file to OUT only when ffmpeg succeeded, so an
+// share it; Close() waits for ffmpeg and renames the file to OUT only when ffmpeg succeeded and the
+// file is a whole MP4 (Mp4Problem: ffmpeg exits 0 even when it could not write the end), so an
 // interrupted or failed run never leaves a half-written video under the final name. A
 // VideoEncoder destroyed without Close() stops ffmpeg and removes the temporary file. OUT follows
 // the rules of io/atomic_file.h with WriteThrough::kRefuse: an MP4 is written with seeks, so it
@@ -22,8 +23,12 @@
 
 namespace stratosat {
 
-// path of an executable called name on PATH, or "" when there is none
+// path of an executable regular file called name on PATH, or "" when there is none
 std::string FindProgram(const std::string& name);
+
+// "" when the file open at fd is a whole MP4 (ISO/IEC 14496-12: top-level boxes that end exactly
+// at the end of the file, beginning with ftyp, with moov and mdat), else what is wrong with it
+std::string Mp4Problem(int fd);
 
 // writes one RGB image (rows from the top) to path (PNG or any format ffmpeg infers from the name),
 // scaled to out_width x out_height when those are positive; throws std::runtime_error on failure

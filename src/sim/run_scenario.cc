@@ -90,7 +90,11 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
     for (const std::string& p : RemoveStaleTemps(path)) {
       r.notes.push_back("removed " + p + ", a temporary file left by a run that was killed");
     }
-    // a link, a folder or a device in place of a result is refused (InputError)
+    // a link, a folder or a device in place of a result is refused (InputError), and so is one of
+    // the run's own input files
+    CheckNotAnInput(path, sc.path, "the scenario file");
+    CheckNotAnInput(path, sc.params_path, "the parameter file");
+    CheckNotAnInput(path, sc.mjcf_path, "the scenario's MJCF");
     if (CheckOutputTarget(path, WriteThrough::kRefuse) == TargetKind::kRegular) {
       occupied += (occupied.empty() ? "" : ", ") + std::string(name);
     }

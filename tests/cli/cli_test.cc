@@ -573,6 +573,98 @@ const std::vector<CliCase>& Cases() {
          return Invocation{{"export-mjcf", "--out", "/sys/kernel/m.xml"},
                            {"/sys/kernel/m.xml", "the folder /sys/kernel is not writable"}};
        }},
+      // ---- outputs that would replace an input of the command ----
+      {"export_out_is_the_params",
+       [](const fs::path& d) {
+         Write(d / "p.toml", ReadText(kParamsPath));
+         const std::string p = (d / "p.toml").string();
+         return Invocation{{"export-mjcf", "--params", p, "--out", p},
+                           {p + ": is the parameter file", "never replaces an input"}};
+       }},
+      {"export_out_is_a_hard_link_of_the_params",
+       [](const fs::path& d) {
+         Write(d / "p.toml", ReadText(kParamsPath));
+         fs::create_hard_link(d / "p.toml", d / "same.toml");
+         return Invocation{{"export-mjcf", "--params", (d / "p.toml").string(), "--out",
+                            (d / "same.toml").string()},
+                           {(d / "same.toml").string() + ": is the parameter file"}};
+       }},
+      {"validate_out_is_the_params",
+       [](const fs::path& d) {
+         Write(d / "p.toml", ReadText(kParamsPath));
+         const std::string p = (d / "p.toml").string();
+         return Invocation{{"validate", "--params", p, "--out", p},
+                           {p + ": is the parameter file"}};
+       }},
+      {"render_out_is_the_scenario",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {});
+         inv.args[3] = inv.args[1];
+         inv.expect = {inv.args[1] + ": is the scenario file"};
+         return inv;
+       }},
+      {"run_out_holds_the_scenario_as_summary_json",
+       [](const fs::path& d) {
+         // (a folder other than out/: the table checks that no out/ appears)
+         fs::create_directory(d / "res");
+         const std::string s = WriteScenario(d / "res", ShortScenario(), "summary.json");
+         return Invocation{
+             {"run", s, "--no-progress", "--overwrite", "--out", (d / "res").string()},
+             {s + ": is the scenario file"}};
+       }},
+      {"render_out_not_named_mp4",
+       [](const fs::path& d) {
+         Write(d / "notes.txt", "the user's notes\n");
+         auto inv = RenderCase(
+             d, {}, {(d / "notes.txt").string(), "is not named as an MP4", "ending in .mp4"});
+         inv.args[3] = (d / "notes.txt").string();
+         return inv;
+       }},
+      // ---- the lock file's name taken by something that is not a stratosat lock ----
+      {"run_lock_name_holds_a_users_file",
+       [](const fs::path& d) {
+         fs::create_directory(d / "res");
+         Write(d / "res" / ".stratosat.lock", "the user's notes\n");
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+                            (d / "res").string()},
+                           {(d / "res" / ".stratosat.lock").string(),
+                            "not a stratosat lock file and is left alone"}};
+       }},
+      {"run_lock_name_is_a_hard_link",
+       [](const fs::path& d) {
+         fs::create_directory(d / "res");
+         Write(d / "precious", "precious\n");
+         fs::create_hard_link(d / "precious", d / "res" / ".stratosat.lock");
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+                            (d / "res").string()},
+                           {".stratosat.lock", "has other names (hard links)"}};
+       }},
+      // ---- folders that take no files, paths too long: the user's errors, nothing left ----
+      {"run_out_in_procfs",
+       [](const fs::path& d) {
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", "/proc/self"},
+             {"/proc/self", "no file can be created in the folder /proc/self"}};
+       }},
+      {"run_out_too_long_for_its_files",
+       [](const fs::path& d) {
+         // a new folder whose path fits PATH_MAX (4096 bytes with the NUL) but not with the
+         // temporary names of its files (45 bytes more): refused, and the folder is not left behind
+         std::string deep = d.string();
+         while (deep.size() + 201 < 4000) deep += "/" + std::string(200, 'd');
+         fs::create_directories(deep);
+         const std::string out = deep + "/" + std::string(4070 - deep.size() - 1, 'o');
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", out},
+             {"the name is too long"}};
+       }},
+      {"render_ffmpeg_on_path_is_a_folder",
+       [](const fs::path& d) {
+         fs::create_directories(d / "bin" / "ffmpeg");
+         auto inv = RenderCase(d, {}, {"ffmpeg", "not found on PATH"});
+         inv.how.env = {"PATH=" + (d / "bin").string()};
+         return inv;
+       }},
       // ---- render: every check before the first frame (issue 8, section 2) ----
       {"render_fps_zero",
        [](const fs::path& d) {
@@ -1230,6 +1322,65 @@ TEST(CliTest, ClosedStandardStreamsAreNotTakenByOutputs) {
   EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
   EXPECT_EQ(ReadJson(out / "summary.json")["timeseries_sha256"], Sha256sum(out / "timeseries.csv"));
   EXPECT_EQ(ReadText((out / "timeseries.csv").string()).substr(0, 4), "t_s,");
+  fs::remove_all(dir);
+}
+
+// a link to a device (as /dev/stdout is) is written through by export-mjcf and validate: the link
+// and the device stay as they were
+TEST(CliTest, LinkToADeviceIsWrittenThrough) {
+  const fs::path dir = TempDir("cli_dev_link");
+  fs::create_symlink("/dev/null", dir / "null.xml");
+  const CliResult r = RunCli({"export-mjcf", "--out", (dir / "null.xml").string()}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "null.xml"));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"null.xml"});
+  fs::remove_all(dir);
+}
+
+// a render into its default folder out/NAME/ that ends without a video (interrupted at once, or
+// refused) leaves no empty folder behind
+TEST(CliTest, RenderThatWritesNothingLeavesNoDefaultFolder) {
+  if (!HaveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path dir = TempDir("cli_render_default");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.blocked_signal = SIGTERM;
+  const CliProcess p = StartCli({"render", s, "--size", "160x120", "--no-progress"}, dir, how);
+  SignalCli(p, SIGTERM);
+  const CliResult r = WaitCli(p);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});
+  fs::remove_all(dir);
+}
+
+// ffmpeg that exits 0 without a whole MP4 (a stand-in that writes nothing; the real one when a
+// file-size limit cuts its trailer): exit code 5, the message names the video, nothing is left
+TEST(CliTest, VideoThatFfmpegLeftIncompleteIsAnOutputError) {
+  if (!HaveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path dir = TempDir("cli_bad_video");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  const std::vector<std::string> args = {
+      "render", s,       "--out", (dir / "v.mp4").string(), "--size", "160x120", "--speed",
+      "1",      "--fps", "10",    "--no-progress"};
+  fs::create_directory(dir / "bin");
+  Write(dir / "bin" / "ffmpeg", "#!/bin/sh\ncat >/dev/null\nexit 0\n");
+  fs::permissions(dir / "bin" / "ffmpeg", fs::perms::owner_all);
+  CliEnv fake;
+  fake.env = {"PATH=" + (dir / "bin").string() + ":/usr/bin:/bin"};
+  CliResult r = RunCli(args, dir, 0, {}, std::chrono::milliseconds(0), fake);
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find((dir / "v.mp4").string() + ": ffmpeg reported success, but the video"),
+            std::string::npos)
+      << r.err;
+  fs::remove_all(dir / "bin");
+  // the real ffmpeg under a 4 kB file-size limit
+  CliEnv limited;
+  limited.file_size_limit = 4096;
+  r = RunCli(args, dir, 0, {}, std::chrono::milliseconds(0), limited);
+  EXPECT_EQ(r.term_signal, 0);
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});
   fs::remove_all(dir);
 }
 

@@ -6,7 +6,9 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <linux/fs.h>
 #include <signal.h>
+#include <sys/ioctl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -16,6 +18,7 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "io/input_error.h"
 #include "io/output_error.h"
@@ -412,6 +415,91 @@ TEST_F(AtomicFileTest, EnsureDirectoryNamesTheCause) {
   // a link to a folder is a folder
   fs::create_directory_symlink(dir_ / "a", dir_ / "to_a");
   EnsureDirectory(P("to_a"));
+}
+
+TEST_F(AtomicFileTest, LinkToADeviceIsWrittenThroughAndStaysALink) {
+  // /dev/stdout, /dev/fd/N and /proc/self/fd/N are such links; a user's link to /dev/null too
+  struct stat before, after;
+  ASSERT_EQ(stat("/dev/null", &before), 0);
+  fs::create_symlink("/dev/null", dir_ / "null");
+  {
+    AtomicFile f(P("null"));
+    EXPECT_TRUE(f.write_through());
+    f.Write("through the link\n");
+    f.Commit();
+  }
+  EXPECT_TRUE(fs::is_symlink(dir_ / "null"));
+  EXPECT_EQ(fs::read_symlink(dir_ / "null"), "/dev/null");
+  ASSERT_EQ(stat("/dev/null", &after), 0);
+  EXPECT_TRUE(S_ISCHR(after.st_mode));
+  EXPECT_EQ(before.st_rdev, after.st_rdev);
+  EXPECT_EQ(Entries(dir_), std::set<std::string>{"null"});
+  // where only regular files are accepted, the link is refused like any other
+  ExpectHas(InputErrorOf([&] { AtomicFile f(P("null"), WriteThrough::kRefuse); }),
+            "is a symbolic link");
+  // a link to a folder or a loop of links: refused, named as such
+  fs::create_directory(dir_ / "sub");
+  fs::create_symlink(dir_ / "sub", dir_ / "to_sub");
+  ExpectHas(InputErrorOf([&] { AtomicFile f(P("to_sub")); }), "is a symbolic link to a folder");
+  fs::create_symlink(dir_ / "loop_b", dir_ / "loop_a");
+  fs::create_symlink(dir_ / "loop_a", dir_ / "loop_b");
+  ExpectHas(InputErrorOf([&] { AtomicFile f(P("loop_a")); }), "in a loop of links");
+}
+
+TEST_F(AtomicFileTest, ImmutableOrAppendOnlyTargetIsRefusedBeforeAnyWrite) {
+  // chattr +i / +a: no rename can replace the file, so the output is refused at the start (a run
+  // would otherwise fail only at its commit, after all its work)
+  for (const int flag : {FS_IMMUTABLE_FL, FS_APPEND_FL}) {
+    Write(dir_ / "fixed.json", "fixed\n");
+    const int fd = open(P("fixed.json").c_str(), O_RDONLY);
+    ASSERT_GE(fd, 0);
+    int flags = 0;
+    if (ioctl(fd, FS_IOC_GETFLAGS, &flags) != 0 ||
+        (flags |= flag, ioctl(fd, FS_IOC_SETFLAGS, &flags)) != 0) {
+      close(fd);
+      GTEST_SKIP() << "the file system or the user cannot set chattr flags";
+    }
+    const std::string msg = InputErrorOf([&] { AtomicFile f(P("fixed.json")); });
+    ExpectHas(msg, P("fixed.json") + ": is immutable or append-only");
+    flags &= ~flag;
+    ioctl(fd, FS_IOC_SETFLAGS, &flags);
+    close(fd);
+    EXPECT_EQ(ReadText(P("fixed.json")), "fixed\n");
+    EXPECT_EQ(Entries(dir_), std::set<std::string>{"fixed.json"});
+  }
+}
+
+TEST_F(AtomicFileTest, OutputThatIsAnInputIsRefused) {
+  Write(dir_ / "params.toml", "input\n");
+  fs::create_hard_link(dir_ / "params.toml", dir_ / "hard.toml");
+  fs::create_symlink(dir_ / "params.toml", dir_ / "soft.toml");
+  // the same name, another spelling of it, a hard link; the input named through a link
+  for (const std::string& out : {P("params.toml"), P("./params.toml"), P("hard.toml")}) {
+    ExpectHas(InputErrorOf([&] { CheckNotAnInput(out, P("params.toml"), "the parameter file"); }),
+              out + ": is the parameter file (" + P("params.toml") + ")");
+  }
+  ExpectHas(InputErrorOf([&] { CheckNotAnInput(P("params.toml"), P("soft.toml"), "the input"); }),
+            "is the input");
+  // another file, a new name, no input: fine
+  Write(dir_ / "other.xml", "other\n");
+  CheckNotAnInput(P("other.xml"), P("params.toml"), "the parameter file");
+  CheckNotAnInput(P("new.xml"), P("params.toml"), "the parameter file");
+  CheckNotAnInput(P("other.xml"), "", "the parameter file");
+  EXPECT_EQ(ReadText(P("params.toml")), "input\n");
+}
+
+TEST_F(AtomicFileTest, EnsureDirectoryReportsWhatItCreatedAndRemovesItWhenEmpty) {
+  EXPECT_EQ(EnsureDirectory(P("a/b/c")), (std::vector<std::string>{P("a"), P("a/b"), P("a/b/c")}));
+  EXPECT_TRUE(EnsureDirectory(P("a/b/c")).empty());  // all there already
+  Write(dir_ / "a" / "kept", "x");
+  RemoveEmptyFolders({P("a"), P("a/b"), P("a/b/c")});
+  EXPECT_EQ(Entries(dir_ / "a"), std::set<std::string>{"kept"});  // a holds a file: it stays
+  EXPECT_EQ(EnsureDirectory(P("n/m")), (std::vector<std::string>{P("n"), P("n/m")}));
+  RemoveEmptyFolders({P("n"), P("n/m")});
+  EXPECT_FALSE(fs::exists(dir_ / "n"));
+  // a file system that takes no new folder (procfs): the user's error, named
+  ExpectHas(InputErrorOf([] { EnsureDirectory("/proc/self/stratosat_test"); }),
+            "no folder can be created in /proc/self");
 }
 
 }  // namespace

@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include "io/input_error.h"
@@ -31,6 +34,12 @@ std::string InputErrorOf(F f) {
   return "";
 }
 
+std::set<std::string> Entries(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
 class OutputFolderTest : public ::testing::Test {
  protected:
   void SetUp() override { dir_ = TempDir("output_folder"); }
@@ -46,8 +55,9 @@ TEST_F(OutputFolderTest, CreatesTheFolderAndRemovesItsLockAtTheEnd) {
     EXPECT_TRUE(fs::exists(out / OutputFolder::kLockName));
     EXPECT_EQ(ReadText((out / OutputFolder::kLockName).string()), std::to_string(getpid()) + "\n");
     EXPECT_EQ(f.Path("x.csv"), (out / "x.csv").string());
+    std::ofstream(f.Path("x.csv")) << "x\n";
   }
-  EXPECT_TRUE(fs::is_empty(out));
+  EXPECT_EQ(Entries(out), std::set<std::string>{"x.csv"});  // the lock is gone
 }
 
 TEST_F(OutputFolderTest, SecondHolderInThisProcessIsRefused) {
@@ -125,6 +135,73 @@ TEST_F(OutputFolderTest, UnwritableFolderIsRefused) {
   if (!fs::is_directory("/sys/kernel")) GTEST_SKIP() << "no /sys/kernel";
   const std::string msg = InputErrorOf([] { OutputFolder f("/sys/kernel"); });
   EXPECT_NE(msg.find("/sys/kernel: the output folder is not writable"), std::string::npos) << msg;
+}
+
+// a file at the lock's name that cannot be a stratosat lock (a user's data, a hard link to another
+// file, a FIFO, a device node): refused and left exactly as it was, never truncated or removed
+TEST_F(OutputFolderTest, ForeignFileAtTheLockNameIsLeftAlone) {
+  const fs::path out = dir_ / "out", lock = out / OutputFolder::kLockName;
+  fs::create_directory(out);
+  std::ofstream(lock) << "my notes\n";
+  EXPECT_NE(InputErrorOf([&] { OutputFolder f(out.string()); }).find("holds data other than"),
+            std::string::npos);
+  EXPECT_EQ(ReadText(lock.string()), "my notes\n");
+  fs::remove(lock);
+
+  std::ofstream(dir_ / "precious") << "precious\n";
+  fs::create_hard_link(dir_ / "precious", lock);
+  EXPECT_NE(InputErrorOf([&] { OutputFolder f(out.string()); }).find("other names"),
+            std::string::npos);
+  EXPECT_EQ(ReadText((dir_ / "precious").string()), "precious\n");
+  EXPECT_TRUE(fs::exists(lock));
+  fs::remove(lock);
+
+  ASSERT_EQ(mkfifo(lock.c_str(), 0644), 0);
+  EXPECT_NE(InputErrorOf([&] { OutputFolder f(out.string()); }).find("is not a regular file"),
+            std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(lock));
+  fs::remove(lock);
+
+  if (mknod(lock.c_str(), S_IFCHR | 0644, makedev(1, 3)) == 0) {  // as root: a /dev/null node
+    EXPECT_NE(InputErrorOf([&] { OutputFolder f(out.string()); }).find("is not a regular file"),
+              std::string::npos);
+    EXPECT_TRUE(fs::is_character_file(lock));
+    fs::remove(lock);
+  }
+}
+
+// what a killed run leaves (its process id, or nothing when it died before writing it) is taken
+// over, and removed at the end
+TEST_F(OutputFolderTest, LockFileOfAKilledRunIsTakenOver) {
+  for (const char* left : {"123456\n", ""}) {
+    std::ofstream(dir_ / OutputFolder::kLockName) << left;
+    {
+      OutputFolder f(dir_.string());
+      EXPECT_EQ(ReadText((dir_ / OutputFolder::kLockName).string()),
+                std::to_string(getpid()) + "\n");
+    }
+    EXPECT_FALSE(fs::exists(dir_ / OutputFolder::kLockName));
+  }
+}
+
+// a folder the run created and left empty (refused, or nothing written) is removed again; one that
+// holds a file, or existed before, stays
+TEST_F(OutputFolderTest, FoldersItCreatedAreRemovedWhenLeftEmpty) {
+  { OutputFolder f((dir_ / "a" / "b").string()); }
+  EXPECT_FALSE(fs::exists(dir_ / "a"));
+  {
+    OutputFolder f((dir_ / "a" / "b").string());
+    std::ofstream(f.Path("result.csv")) << "x\n";
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "a" / "b" / "result.csv"));
+  { OutputFolder f(dir_.string()); }
+  EXPECT_TRUE(fs::is_directory(dir_));
+}
+
+// procfs and names too long for the lock: the user's errors (exit 2), not write errors
+TEST_F(OutputFolderTest, FolderThatTakesNoLockIsTheUsersError) {
+  EXPECT_NE(InputErrorOf([] { OutputFolder f("/proc/self"); }).find("no file can be created"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // Tests of the headless renderer and the MP4 encoder (src/render/): frames render without a
 // display, show what they should where the camera projects it, and encode to a video that ffprobe
 // can read.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <thread>
@@ -320,6 +323,54 @@ TEST_F(RenderTest, TwoEncodersOfOneFileUseTheirOwnTemporaryFiles) {
   int frames = 0, w = 0, h = 0;
   ASSERT_TRUE(Probe(out, &frames, &w, &h));
   EXPECT_EQ(frames, 7);  // the last one closed
+}
+
+TEST_F(RenderTest, FindProgramSkipsFoldersAndFilesThatCannotRun) {
+  const std::string dir = TempDir();
+  fs::create_directory(dir + "/ffmpeg");  // a folder has the x bit but is no program
+  std::ofstream(dir + "/notexec") << "#!/bin/sh\n";
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  setenv("PATH", dir.c_str(), 1);
+  EXPECT_EQ(FindProgram("ffmpeg"), "");
+  EXPECT_EQ(FindProgram("notexec"), "");
+  std::ofstream(dir + "/prog") << "#!/bin/sh\n";
+  fs::permissions(dir + "/prog", fs::perms::owner_all);
+  EXPECT_EQ(FindProgram("prog"), dir + "/prog");
+  setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(FindProgram(dir + "/ffmpeg"), "");
+}
+
+// a whole MP4 passes; one cut short (as a file-size limit hit while ffmpeg writes its trailer
+// leaves it, with ffmpeg still exiting 0), an empty file and other bytes do not
+TEST_F(RenderTest, Mp4ProblemFindsIncompleteVideos) {
+  if (!have_ffmpeg_) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  const std::string dir = TempDir();
+  const std::string out = dir + "/whole.mp4";
+  {
+    VideoEncoder enc(out, 64, 64, 30);
+    std::vector<unsigned char> img(64 * 64 * 3, 90);
+    for (int i = 0; i < 20; ++i) enc.WriteFrame(img.data());
+    enc.Close();
+  }
+  const auto problem_of = [&](const std::string& bytes) {
+    const std::string p = dir + "/probe.mp4";
+    std::ofstream(p, std::ios::binary) << bytes;
+    const int fd = open(p.c_str(), O_RDONLY);
+    const std::string why = Mp4Problem(fd);
+    close(fd);
+    return why;
+  };
+  std::ifstream in(out, std::ios::binary);
+  const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(whole.size(), 100u);
+  EXPECT_EQ(problem_of(whole), "");
+  EXPECT_NE(problem_of(whole.substr(0, whole.size() / 2)), "");
+  EXPECT_NE(problem_of(whole.substr(0, whole.size() - 1)).find("cut short"), std::string::npos);
+  EXPECT_EQ(problem_of(""), "is empty");
+  EXPECT_NE(problem_of("t_s,x_m\n0,1\n"), "");
+  // the boxes alone, without the frames (what ffmpeg leaves when the header was the last write)
+  EXPECT_NE(problem_of(whole.substr(0, 32)), "");
 }
 
 TEST_F(RenderTest, EncoderRejectsOddSize) {
