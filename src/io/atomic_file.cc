@@ -351,6 +351,14 @@ const std::vector<std::string>& AtomicFile::stale_removed() const {
   return tmp_ ? tmp_->stale_removed() : kNone;
 }
 
+bool AtomicFile::Reserve(uint64_t bytes) {
+  if (!tmp_ || bytes == 0) return false;  // a device needs no space of ours
+  // posix_fallocate returns the error (it does not set errno); it may emulate the reservation by
+  // writing zeros, which is as good here
+  reserved_ = posix_fallocate(fd_, 0, static_cast<off_t>(bytes)) == 0;
+  return reserved_;
+}
+
 void AtomicFile::Write(std::string_view text) {
   if (failed()) throw OutputError(path_, error_);
   if (finished_) throw std::logic_error("AtomicFile::Write after Finish: " + path_);
@@ -396,6 +404,10 @@ void AtomicFile::Finish() {
     }
   } else {
     Flush();
+    // the reserved space beyond what was written is given back
+    if (reserved_ && ftruncate(fd_, static_cast<off_t>(bytes_)) != 0) {
+      Fail(errno, "could not be cut to its size");
+    }
     // fsync: data is on disk before the rename makes it visible, and a delayed write error (NFS,
     // quotas) is reported now
     if (tmp_ && fsync(fd_) != 0) Fail(errno, "could not be written to disk");

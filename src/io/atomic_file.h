@@ -95,6 +95,10 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
+  // sets aside `bytes` of disk space for this file now (fallocate), so that later writes of up to
+  // that many bytes succeed on a disk that has filled meanwhile; best effort (false when the file
+  // system cannot, or is full already); the file is cut to its bytes at Finish()
+  bool Reserve(uint64_t bytes);
   // appends text; throws OutputError when a write fails (and on every call after)
   void Write(std::string_view text);
   // writes what is buffered and fsyncs; throws OutputError on failure
@@ -129,7 +133,7 @@ class AtomicFile {
   Sha256 sha_;
   uint64_t bytes_ = 0, writes_ = 0, pending_writes_ = 0;
   std::string error_;
-  bool intact_ = true, finished_ = false, committed_ = false;
+  bool intact_ = true, finished_ = false, committed_ = false, reserved_ = false;
 };
 
 // creates the folder (and parents) if needed and returns the folders it created, outermost first;

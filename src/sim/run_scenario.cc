@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -109,6 +110,10 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
                     !RecordsFailedRun(folder.Path(kSummary));
 
   AtomicFile csv(folder.Path(kCsv), WriteThrough::kRefuse);
+  // the summary's file now, with its space set aside: a disk that fills during the run still takes
+  // the summary that says so (kSummaryReserve is far above a summary's size, ~2 kB)
+  auto js = std::make_unique<AtomicFile>(folder.Path(kSummary), WriteThrough::kRefuse);
+  js->Reserve(kSummaryReserve);
   csv.Write(TimeseriesHeader() + "\n");
   std::ostringstream row;
   auto write_row = [&](const Sample& s) {
@@ -184,9 +189,7 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
     error = csv.path() + ": could not be written (at the end of the run)";
   }
   // a failed run beside complete results: its own results go under the partial names
-  const bool partial = status != "completed" && keep;
-  const std::string csv_path = folder.Path(partial ? kPartialCsv : kCsv);
-  const std::string summary_path = folder.Path(partial ? kPartialSummary : kSummary);
+  bool partial = status != "completed" && keep;
 
   r.completed = status == "completed";
   r.summary = metrics.ToJson();
@@ -206,56 +209,111 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   r.summary["real_time_factor"] =
       wall > 0 && run.steps_taken() > 0 ? nlohmann::json(run.time() / wall) : nlohmann::json();
   // what the summary belongs to: a reader checks the CSV's size and SHA-256 against these
-  if (csv_usable) {
-    r.summary["timeseries_file"] = std::filesystem::path(csv_path).filename().string();
-    r.summary["timeseries_rows"] = csv.writes() > 0 ? csv.writes() - 1 : 0;
-    r.summary["timeseries_bytes"] = csv.bytes();
-    r.summary["timeseries_sha256"] = csv.sha256();
-  } else {
-    r.summary["timeseries_file"] = nullptr;
-  }
-
-  std::unique_ptr<AtomicFile> js;
-  try {
-    js = std::make_unique<AtomicFile>(summary_path, WriteThrough::kRefuse);
-    // a byte of a path that is not UTF-8 becomes U+FFFD (the dump would fail otherwise)
-    js->Write(r.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-    js->Finish();
-  } catch (const OutputError& e) {
-    r.errors.push_back(e.what());
+  const auto describe_csv = [&] {
+    if (csv_usable) {
+      r.summary["timeseries_file"] = partial ? kPartialCsv : kCsv;
+      r.summary["timeseries_rows"] = csv.writes() > 0 ? csv.writes() - 1 : 0;
+      r.summary["timeseries_bytes"] = csv.bytes();
+      r.summary["timeseries_sha256"] = csv.sha256();
+    } else {
+      r.summary["timeseries_file"] = nullptr;
+    }
+  };
+  // the summary written into its file (a byte of a path that is not UTF-8 becomes U+FFFD: the
+  // dump would fail otherwise); false, with the error noted, when it cannot be
+  const auto write_summary = [&](AtomicFile& f) {
+    try {
+      f.Write(r.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      f.Finish();
+      return true;
+    } catch (const OutputError& e) {
+      r.errors.push_back(e.what());
+      return false;
+    }
+  };
+  describe_csv();
+  if (!write_summary(*js)) {
     js.reset();
+    // complete results are not replaced by a CSV without its summary: this run's go beside them
+    if (keep && !partial) {
+      partial = true;
+      describe_csv();
+    }
   }
 
-  // commit: the CSV, then its summary; never one run's CSV beside another's summary
-  bool csv_committed = false;
-  if (csv_usable) {
+  // commits this run's pair under the names csv_to and summary_to, never leaving one run's CSV
+  // beside another run's summary: the summary there before is moved aside first (and put back if
+  // the CSV cannot be committed), then the CSV and this run's summary are renamed into place.
+  // false, with the folder unchanged, when the pair cannot be committed under those names
+  const auto commit = [&](const std::string& csv_to, const std::string& summary_to) {
+    std::unique_ptr<TempFile> aside;  // the earlier summary, removed at the end unless put back
     try {
-      csv.CommitAs(csv_path);
-      csv_committed = true;
-      r.csv_path = csv_path;
-    } catch (const OutputError& e) {
+      if (IsRegular(summary_to)) {
+        aside = std::make_unique<TempFile>(summary_to);
+        if (std::rename(summary_to.c_str(), aside->path().c_str()) != 0) {
+          throw OutputError(summary_to, "could not be moved aside for this run's results: " +
+                                            std::string(std::strerror(errno)));
+        }
+      }
+    } catch (const std::exception& e) {
       r.errors.push_back(e.what());
+      return false;
     }
-  } else if (IsRegular(csv_path)) {
-    // this run has no CSV: an earlier one at that name is not left beside this run's summary
-    std::remove(csv_path.c_str());
-  }
-  if (js && (csv_committed || !csv_usable)) {
+    const auto put_back = [&] {
+      if (aside) std::rename(aside->path().c_str(), summary_to.c_str());
+    };
+    if (csv_usable) {
+      try {
+        csv.CommitAs(csv_to);
+        r.csv_path = csv_to;
+      } catch (const std::exception& e) {  // OutputError, or InputError: the name became a link
+        r.errors.push_back(e.what());
+        put_back();
+        return false;
+      }
+    } else if (IsRegular(csv_to) && std::remove(csv_to.c_str()) != 0) {
+      // this run has no CSV: an earlier one at that name must not stay beside this run's summary
+      r.errors.push_back(csv_to +
+                         ": an earlier run's CSV could not be removed: " + std::strerror(errno));
+      put_back();
+      return false;
+    }
+    if (js) {
+      try {
+        js->CommitAs(summary_to);
+        r.summary_path = summary_to;
+      } catch (const std::exception& e) {
+        r.errors.push_back(e.what());
+      }
+    }
+    if (aside && r.summary_path.empty()) {
+      r.notes.push_back("removed " + summary_to + ": it described an earlier run's results");
+    }
+    return true;
+  };
+  bool committed = commit(folder.Path(partial ? kPartialCsv : kCsv),
+                          folder.Path(partial ? kPartialSummary : kSummary));
+  if (!committed && !partial) {
+    // the names of the results could not be taken (the folder is as it was): this run's results
+    // under the partial names instead, with a summary that names its CSV so
+    partial = true;
+    describe_csv();
     try {
-      js->CommitAs(summary_path);
-      r.summary_path = summary_path;
-    } catch (const OutputError& e) {
+      js = std::make_unique<AtomicFile>(folder.Path(kPartialSummary), WriteThrough::kRefuse);
+      if (!write_summary(*js)) js.reset();
+    } catch (const std::exception& e) {
       r.errors.push_back(e.what());
+      js.reset();
     }
+    committed = commit(folder.Path(kPartialCsv), folder.Path(kPartialSummary));
   }
-  if (csv_committed && r.summary_path.empty() && IsRegular(summary_path)) {
-    std::remove(summary_path.c_str());
-    r.notes.push_back("removed " + summary_path + ": it described an earlier run's " + csv_path);
-  }
-  if (partial) {
-    r.notes.push_back(out.out_dir + " holds the complete results of an earlier run: kept; this " +
-                      "run's results are in " + csv_path + " and " + summary_path);
-  } else {
+  if (partial && committed) {
+    r.notes.push_back(out.out_dir +
+                      (keep ? " holds the complete results of an earlier run: kept"
+                            : ": the results' names could not be taken (above)") +
+                      "; this run's results are in " + folder.Path(kPartialCsv) +
+                      (r.summary_path.empty() ? "" : " and " + r.summary_path));
+  } else if (committed) {
     for (const char* name : {kPartialCsv, kPartialSummary}) {
       const std::string p = folder.Path(name);
       if (IsRegular(p) && std::remove(p.c_str()) == 0) {

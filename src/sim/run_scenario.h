@@ -9,8 +9,12 @@
 //    the run starts (a run writes regular files only, never through a link).
 //  - DIR is occupied when it holds any of the four. Without `overwrite` an occupied DIR is refused
 //    before the run starts: without --overwrite a run never replaces or removes a file.
-//  - Both files are written to temporary files (io/atomic_file.h) and committed at the end under
-//    the lock, the CSV first and then the summary. summary.json records what it belongs to: the
+//  - Both files are written to temporary files (io/atomic_file.h), created when the run starts
+//    (the summary's with kSummaryReserve bytes of disk set aside, so it is written even when the
+//    disk fills during the run), and committed at the end under the lock: the summary there
+//    before is moved aside, the CSV renamed into place, then the summary; a failure part-way
+//    puts the earlier summary back (nothing changed) or leaves the new CSV without any summary,
+//    never beside another run's. summary.json records what it belongs to: the
 //    scenario (path and name), the engine, and the CSV's file name, rows, bytes and SHA-256
 //    (`sha256sum timeseries.csv` must print the same digest).
 //  - A run that completes commits timeseries.csv and summary.json and removes the partial pair of
@@ -19,7 +23,9 @@
 //    same two names, unless DIR holds complete results: a timeseries.csv or summary.json that is
 //    not known to be a failed run's (known: summary.json parses and its status is not
 //    "completed"). Those are kept, and the run commits timeseries.partial.csv and
-//    summary.partial.json instead (RunResult::notes says so).
+//    summary.partial.json instead (RunResult::notes says so). The same when this run's summary
+//    cannot be written (complete results are not replaced by a CSV without its summary), and when
+//    the two names cannot be taken at all (the folder is left as it was).
 //  - A write error (disk full, file-size limit, I/O error) stops the run at the write that fails
 //    (within AtomicFile::kBufferSize bytes): status "write_error", exit code 5; the CSV keeps the
 //    rows written before it, whole, and summary.json is written when it fits.
@@ -29,6 +35,7 @@
 #ifndef STRATOSAT_SIM_RUN_SCENARIO_H_
 #define STRATOSAT_SIM_RUN_SCENARIO_H_
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -40,6 +47,9 @@ namespace stratosat {
 // a CSV row at most: 25 numbers of at most 24 characters in shortest form (-2.2250738585072014e-308),
 // 24 commas and the newline [bytes]
 inline constexpr double kMaxRowBytes = 25 * 24 + 24 + 1;
+// disk space set aside for summary.json when the run starts, so that a disk that fills during the
+// run still takes the summary reporting it: 16 KiB, about 8 times a summary's size [bytes]
+inline constexpr uint64_t kSummaryReserve = 16384;
 // the largest CSV a run writes without allow_large_output: 2 GiB, where 32-bit file offsets end and
 // spreadsheets and in-memory readers (tools/plot_fig2.py) become unusable [bytes]
 inline constexpr double kMaxCsvBytes = 2147483648.0;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/mount.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -361,6 +362,70 @@ TEST_F(RunScenarioTest, WriteErrorStopsTheRunWithinAFewRows) {
             10 * (rows + static_cast<long>(AtomicFile::kBufferSize / 300) + 2));
   std::cout << "stopped after " << s["steps"] << " steps with " << rows << " rows: " << error
             << "\n";
+}
+
+// a file system of `bytes` mounted at dir (tmpfs; root only): false when it cannot be mounted
+bool MountTmpfs(const fs::path& dir, long bytes) {
+  fs::create_directories(dir);
+  return mount("tmpfs", dir.c_str(), "tmpfs", 0, ("size=" + std::to_string(bytes)).c_str()) == 0;
+}
+
+// a disk that fills during the run: the CSV keeps its rows so far and summary.json, whose space
+// was set aside at the start, is still written and says so (it was left out before)
+TEST_F(RunScenarioTest, FullDiskStillGetsTheSummary) {
+  const fs::path mnt = dir_ / "disk";
+  // 512 KiB: about a tenth of the paper run's 5 MB CSV
+  if (!MountTmpfs(mnt, 512 * 1024)) GTEST_SKIP() << "cannot mount a tmpfs (not root?)";
+  RunOutput o;
+  o.out_dir = (mnt / "out").string();
+  o.progress = false;
+  const RunResult r = RunScenario(LoadScenario(PaperScenarioPath()), "", o);
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_EQ(Entries(mnt / "out"), (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  const nlohmann::json s = ReadJson(mnt / "out" / "summary.json");
+  EXPECT_EQ(s["status"], "write_error");
+  EXPECT_NE(s["error"].get<std::string>().find("No space left on device"), std::string::npos);
+  const std::string csv = ReadText((mnt / "out" / "timeseries.csv").string());
+  EXPECT_EQ(s["timeseries_sha256"], Sha256Hex(csv));
+  EXPECT_EQ(s["timeseries_rows"].get<size_t>(), Lines(csv) - 1);
+  EXPECT_GT(s["timeseries_rows"].get<long>(), 100);  // ~1000 rows of ~515 bytes fit
+  umount2(mnt.c_str(), MNT_DETACH);
+}
+
+// the result names cannot be taken at the end (summary.json a bind mount: rename gives EBUSY, and
+// no check at the start can see it): the folder is left exactly as it was, and this run's pair is
+// committed under the partial names
+TEST_F(RunScenarioTest, NamesThatCannotBeTakenLeaveTheFolderAsItWas) {
+  ASSERT_EQ(RunInterrupted(Short(), false).exit_code, 4);  // a failed run's pair: replaceable
+  const std::string csv = ReadText(Out("timeseries.csv").string()),
+                    js = ReadText(Out("summary.json").string());
+  std::ofstream(dir_ / "elsewhere.json") << js;
+  if (mount((dir_ / "elsewhere.json").c_str(), Out("summary.json").c_str(), nullptr, MS_BIND,
+            nullptr) != 0) {
+    GTEST_SKIP() << "cannot bind-mount a file (not root?)";
+  }
+  const RunResult r = Run(Short(), true);
+  umount2(Out("summary.json").c_str(), MNT_DETACH);
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_EQ(ReadText(Out("timeseries.csv").string()), csv);
+  EXPECT_EQ(ReadText(Out("summary.json").string()), js);
+  EXPECT_EQ(ReadJson(Out("summary.partial.json"))["status"], "completed");
+  ExpectPair("timeseries.partial.csv", "summary.partial.json");
+  EXPECT_EQ(Entries(Out()),
+            (std::set<std::string>{"summary.json", "timeseries.csv", "summary.partial.json",
+                                   "timeseries.partial.csv"}));
+}
+
+// interrupted before its first step (the signal came during the set-up): the initial state is
+// still the first row, the metrics null
+TEST_F(RunScenarioTest, RunInterruptedDuringItsSetUpWritesItsInitialState) {
+  const RunResult r = RunInterrupted(Short(), false);
+  EXPECT_EQ(r.exit_code, 4);
+  const nlohmann::json s = ReadJson(Out("summary.json"));
+  EXPECT_EQ(s["timeseries_rows"], 1);
+  EXPECT_EQ(s["steps"], 0);
+  EXPECT_TRUE(s["max_abs_tracking_error_m"].is_null());
+  ExpectPair("timeseries.csv", "summary.json");
 }
 
 }  // namespace
