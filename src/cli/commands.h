@@ -37,9 +37,10 @@ struct RenderCommandOptions {
   bool allow_large_output = false;  // --allow-large-output: more than 100000 frames
 };
 // renders the scenario's MuJoCo run to an MP4; exit code 0, 3 diverged, 4 interrupted, 5 the video
-// could not be written. The options, the output (a regular file or a new name in an existing,
-// writable folder; the default out/<scenario name>/ is created) and ffmpeg are checked before the
-// first frame.
+// could not be written, 4 interrupted. The options, the output (a regular file or a new name ending
+// in .mp4 in an existing, writable folder, none of the scenario's input files; the default
+// out/<scenario name>/ is created, and removed again when left empty) and ffmpeg are checked
+// before the first frame.
 int RunRenderCommand(const RenderCommandOptions& o);
 
 struct ExportOptions {
