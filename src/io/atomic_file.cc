@@ -318,9 +318,16 @@ AtomicFile::AtomicFile(const std::string& path, WriteThrough wt) : path_(path) {
     fd_ = open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
     if (fd_ < 0) {
       const int e = errno;
-      if (e == ENXIO) {
+      struct stat dev;
+      const bool fifo = stat(path.c_str(), &dev) == 0 && S_ISFIFO(dev.st_mode);
+      if (e == ENXIO && fifo) {
         throw InputError(path, "", "is a FIFO that no program reads",
                          "a FIFO with a reader, a character device, a regular file or a new name");
+      }
+      if (e == ENXIO || e == ENODEV) {
+        // a device with nothing behind it: /dev/tty without a controlling terminal
+        throw InputError(path, "", "is a device that cannot be opened: " + Errno(e),
+                         "a device that is there, a regular file or a new name");
       }
       if (e == EACCES || e == EPERM || e == EROFS) {
         throw InputError(path, "", "cannot be opened for writing: " + Errno(e));

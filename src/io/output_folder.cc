@@ -59,6 +59,13 @@ void OutputFolder::Lock() {
         throw InputError(lock_path_, "", "is a symbolic link", "remove it: it is the run's lock");
       }
       if (e == EISDIR) throw InputError(lock_path_, "", "is a folder", "remove it");
+      struct stat ds;
+      if (e == ENOENT && stat(dir_.c_str(), &ds) != 0 && errno == ENOENT) {
+        // another run created the folder, was refused and removed it again just now: make it anew
+        const std::vector<std::string> more = EnsureDirectory(dir_);
+        created_.insert(created_.end(), more.begin(), more.end());
+        continue;
+      }
       if (e == EACCES || e == EPERM || e == EROFS) {
         throw InputError(dir_, "", "the output folder is not writable: " + std::string(strerror(e)),
                          "a folder you can write to");

@@ -502,5 +502,31 @@ TEST_F(AtomicFileTest, EnsureDirectoryReportsWhatItCreatedAndRemovesItWhenEmpty)
             "no folder can be created in /proc/self");
 }
 
+// /dev/tty in a process without a controlling terminal: a device that is not there, not "a FIFO
+// that no program reads" (the message named the wrong cause)
+TEST_F(AtomicFileTest, DeviceWithNothingBehindItIsNamedAsSuch) {
+  const std::string out = P("message");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setsid();  // no controlling terminal from here on
+    std::string msg;
+    try {
+      AtomicFile f("/dev/tty");
+      msg = "opened";
+    } catch (const InputError& e) {
+      msg = e.what();
+    } catch (const std::exception& e) {
+      msg = std::string("other: ") + e.what();
+    }
+    std::ofstream(out) << msg;
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  const std::string msg = ReadText(out);
+  ExpectHas(msg, "/dev/tty: is a device that cannot be opened");
+  EXPECT_EQ(msg.find("FIFO"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace stratosat
