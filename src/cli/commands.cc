@@ -1,12 +1,16 @@
 #include "cli/commands.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "io/atomic_file.h"
 #include "io/input_error.h"
@@ -46,8 +50,12 @@ void NoteRemoved(const std::vector<std::string>& removed) {
 // written at the end, so a signal during the work (validate takes seconds) leaves nothing behind
 class FileOutput {
  public:
-  explicit FileOutput(const std::string& path) : path_(path) {
+  // inputs: the files the command reads, with their roles; the output must be none of them
+  FileOutput(const std::string& path,
+             const std::vector<std::pair<std::string, std::string>>& inputs)
+      : path_(path) {
     if (path.empty()) return;
+    for (const auto& [input, role] : inputs) CheckNotAnInput(path, input, role);
     if (CheckOutputTarget(path) != TargetKind::kDevice) {
       TempFile probe(path);
       NoteRemoved(probe.stale_removed());
@@ -64,23 +72,39 @@ class FileOutput {
   std::string path_;
 };
 
-// a render stopped by SIGINT, SIGTERM or SIGHUP
-struct RenderInterrupted : std::runtime_error {
-  RenderInterrupted() : std::runtime_error("interrupted") {}
+// a subcommand stopped by SIGINT, SIGTERM or SIGHUP
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted") {}
 };
+
+void StopIfInterrupted() {
+  if (InterruptRequested()) throw Interrupted();
+}
+
+// JSON text of j; a byte that is not UTF-8 (in a path given by the user) becomes U+FFFD instead of
+// failing the dump after the work is done
+std::string JsonText(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
 
 }  // namespace
 
 nlohmann::json ValidationFigures(const std::string& params_path) {
   const auto t0 = std::chrono::steady_clock::now();
   const Params p = LoadParams(params_path);
-  // 100 seeded random states per set (the foundation issue asks for >= 100)
+  // 100 seeded random states per set (the foundation issue asks for >= 100); a signal is noticed
+  // between the comparisons (each takes a fraction of a second)
   const PointwiseErrors wide = ComparePointwise(p, 100, 0.5, 1);
+  StopIfInterrupted();
   const PointwiseErrors op = ComparePointwise(p, 100, 0.02, 2);
+  StopIfInterrupted();
   // 2000 s open loop, delta = 0.01 rad, from the paper's state tilted by 0.01 rad, RK4 at 0.1 s
   const TrajectoryErrors ol = CompareOpenLoop(p, TiltedStart(), 0.01, 2000.0, 0.1);
+  StopIfInterrupted();
   const PendulumResult pend = PendulumPeriod(p, 1e-4, 2000.0, 0.1);
+  StopIfInterrupted();
   const ConservationResult cons = Conservation(p, 2000.0, 0.1);
+  StopIfInterrupted();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j;
   j["params"] = params_path;
@@ -108,18 +132,33 @@ nlohmann::json ValidationFigures(const std::string& params_path) {
   return j;
 }
 
+namespace {
+
+// exit code 4 and the message for a subcommand that a signal stopped before it wrote anything
+int ReportInterrupted() {
+  std::cerr << "error: " << InterruptMessage() << " (nothing written)\n";
+  return 4;
+}
+
+}  // namespace
+
 int RunValidate(const ValidateOptions& o) {
-  FileOutput file(o.out);  // checked before the comparisons run
-  nlohmann::json j;
+  FileOutput file(o.out, {{o.params, "the parameter file"}});  // checked before the work
   try {
-    j = ValidationFigures(o.params);
-  } catch (const ValidationDiverged& e) {
-    // figures of a simulation MuJoCo reset would describe its reset state: none are written
-    std::cerr << "error: " << o.params << ": " << e.what() << " (no figures written)\n";
-    return 3;
+    nlohmann::json j;
+    try {
+      j = ValidationFigures(o.params);
+    } catch (const ValidationDiverged& e) {
+      // figures of a simulation MuJoCo reset would describe its reset state: none are written
+      std::cerr << "error: " << o.params << ": " << e.what() << " (no figures written)\n";
+      return 3;
+    }
+    StopIfInterrupted();
+    file.Commit(JsonText(j));
+    WriteStandardOutput(JsonText(j));
+  } catch (const Interrupted&) {
+    return ReportInterrupted();
   }
-  file.Commit(j.dump(2) + "\n");
-  WriteStandardOutput(j.dump(2) + "\n");
   return 0;
 }
 
@@ -140,7 +179,7 @@ int RunScenarioCommand(const RunOptions& o) {
     std::cerr << "error: " << r.summary["error"].get<std::string>() << "\n";
   }
   for (const std::string& e : r.errors) std::cerr << "error: " << e << "\n";
-  WriteStandardOutput(r.summary.dump(2) + "\n");
+  WriteStandardOutput(JsonText(r.summary));
   return r.exit_code;
 }
 
@@ -163,18 +202,33 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     throw InputError("ffmpeg", "", "the program was not found on PATH; it encodes the video",
                      "install it, e.g. `apt-get install ffmpeg`");
   }
-  if (o.out.empty()) EnsureDirectory("out/" + sc.name);  // the default folder, as `run` makes it
+  // the default folder, as `run` makes it; removed again when the render leaves it empty
+  struct CreatedFolders {
+    std::vector<std::string> list;
+    ~CreatedFolders() { RemoveEmptyFolders(list); }
+  } created;
+  if (o.out.empty()) created.list = EnsureDirectory("out/" + sc.name);
   CheckOutputTarget(ro.out, WriteThrough::kRefuse);
+  CheckNotAnInput(ro.out, sc.path, "the scenario file");
+  CheckNotAnInput(ro.out, sc.params_path, "the parameter file");
+  CheckNotAnInput(ro.out, sc.mjcf_path, "the scenario's MJCF");
+  // an MP4 under any other name would replace a file of another kind (a scenario, notes)
+  std::string ext = std::filesystem::path(ro.out).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".mp4") {
+    throw InputError(ro.out, "", "is not named as an MP4 video",
+                     "a file name ending in .mp4, e.g. out/video.mp4");
+  }
   NoteRemoved(RemoveStaleTemps(ro.out));
   ScenarioRun run(sc, "mujoco");
   const Trajectory& traj = sc.trajectory;
   const bool closed = !sc.open_loop;
   auto advance = [&](EngineSim&, double t) {
     while (!run.done() && run.time() < t - 0.5 * sc.dt) {
-      if (InterruptRequested()) throw RenderInterrupted();
+      StopIfInterrupted();
       run.Step();
     }
-    if (InterruptRequested()) throw RenderInterrupted();
+    StopIfInterrupted();
   };
   auto overlay = [&](EngineSim& sim) {
     const State s = sim.GetState();
@@ -211,9 +265,10 @@ int RunRenderCommand(const RenderCommandOptions& o) {
 }
 
 int RunExport(const ExportOptions& o) {
-  FileOutput file(o.out);  // checked before the parameters are read
+  FileOutput file(o.out, {{o.params, "the parameter file"}});  // checked before the work
   const Params p = LoadParams(o.params);
   const std::string xml = BuildMjcf(p);
+  if (InterruptRequested()) return ReportInterrupted();
   if (o.out.empty()) {
     WriteStandardOutput(xml);
   } else {

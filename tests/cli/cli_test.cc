@@ -44,6 +44,8 @@ struct CliEnv {
   rlim_t file_size_limit = RLIM_INFINITY;  // ulimit -f [bytes]
   bool own_process_group = false;  // it leads a process group; signals go to the whole group
   std::string stdout_path;         // its standard output instead of a capture file
+  int blocked_signal = 0;          // blocked when it starts (a signal sent is pending until main)
+  std::vector<int> closed_fds;     // standard streams closed when it starts (`>&-`)
 };
 
 // a started program, its output captured in files of a separate temporary folder (so cwd holds
@@ -82,13 +84,21 @@ CliProcess StartCli(const std::vector<std::string>& args, const fs::path& cwd,
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
 
+  // a blocked signal is blocked from the fork on (the child inherits the mask), so one sent at
+  // once is pending in it
+  sigset_t blocked, old_mask;
+  sigemptyset(&blocked);
+  if (how.blocked_signal != 0) sigaddset(&blocked, how.blocked_signal);
+  pthread_sigmask(SIG_BLOCK, &blocked, &old_mask);
   p.pid = fork();
+  if (p.pid != 0) pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   if (p.pid == 0) {
     // child: only async-signal-safe calls until exec
     const int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (o < 0 || e < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0 || chdir(cwd.c_str()) != 0) _exit(127);
     if (how.own_process_group) setpgid(0, 0);
+    for (const int fd : how.closed_fds) close(fd);
     if (how.file_size_limit != RLIM_INFINITY) {
       const rlimit lim = {how.file_size_limit, how.file_size_limit};
       setrlimit(RLIMIT_FSIZE, &lim);
@@ -460,6 +470,60 @@ const std::vector<CliCase>& Cases() {
              d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = 'a\\b'"));
          return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "contains '\\'"}};
        }},
+      {"scenario_name_c1_control",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"a\\u0085b\""));
+         return Invocation{{"run", s, "--no-progress"},
+                           {s, "scenario.name", "control character 0x85"}};
+       }},
+      {"scenario_name_bidi_override",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"a\\u202eb\""));
+         return Invocation{{"run", s, "--no-progress"},
+                           {s, "scenario.name", "invisible character U+202E"}};
+       }},
+      {"scenario_name_option_like",
+       [](const fs::path& d) {
+         const std::string s = WriteScenario(
+             d, Replace(ShortScenario(), "name = \"paper_orbit_change\"", "name = \"-rf\""));
+         return Invocation{{"run", s, "--no-progress"}, {s, "scenario.name", "starts with '-'"}};
+       }},
+      {"run_out_empty",
+       [](const fs::path& d) {
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", ""},
+                           {"--out: is empty"}};
+       }},
+      {"run_engine_empty",
+       [](const fs::path& d) {
+         auto args = RunArgs(WriteScenario(d, ShortScenario()), d);
+         args.insert(args.end(), {"--engine", ""});
+         return Invocation{args, {"--engine: is empty"}};
+       }},
+      {"run_scenario_empty",
+       [](const fs::path&) {
+         return Invocation{{"run", ""}, {"scenario: is empty"}};
+       }},
+      {"render_out_empty",
+       [](const fs::path& d) {
+         // RenderCase gives its own --out: this invocation has only the empty one
+         return Invocation{
+             {"render", WriteScenario(d, ShortScenario()), "--out", "", "--no-progress"},
+             {"command line: --out: is empty"}};
+       }},
+      {"render_fps_empty",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--fps", ""}, {"--fps: is empty"});
+       }},
+      {"validate_out_empty",
+       [](const fs::path&) {
+         return Invocation{{"validate", "--out", ""}, {"--out: is empty"}};
+       }},
+      {"export_out_empty",
+       [](const fs::path&) {
+         return Invocation{{"export-mjcf", "--out", ""}, {"--out: is empty"}};
+       }},
       {"validate_out_symlink",
        [](const fs::path& d) {
          Write(d / "mine.json", "the user's\n");
@@ -512,6 +576,98 @@ const std::vector<CliCase>& Cases() {
        [](const fs::path&) {
          return Invocation{{"export-mjcf", "--out", "/sys/kernel/m.xml"},
                            {"/sys/kernel/m.xml", "the folder /sys/kernel is not writable"}};
+       }},
+      // ---- outputs that would replace an input of the command ----
+      {"export_out_is_the_params",
+       [](const fs::path& d) {
+         Write(d / "p.toml", ReadText(kParamsPath));
+         const std::string p = (d / "p.toml").string();
+         return Invocation{{"export-mjcf", "--params", p, "--out", p},
+                           {p + ": is the parameter file", "never replaces an input"}};
+       }},
+      {"export_out_is_a_hard_link_of_the_params",
+       [](const fs::path& d) {
+         Write(d / "p.toml", ReadText(kParamsPath));
+         fs::create_hard_link(d / "p.toml", d / "same.toml");
+         return Invocation{{"export-mjcf", "--params", (d / "p.toml").string(), "--out",
+                            (d / "same.toml").string()},
+                           {(d / "same.toml").string() + ": is the parameter file"}};
+       }},
+      {"validate_out_is_the_params",
+       [](const fs::path& d) {
+         Write(d / "p.toml", ReadText(kParamsPath));
+         const std::string p = (d / "p.toml").string();
+         return Invocation{{"validate", "--params", p, "--out", p},
+                           {p + ": is the parameter file"}};
+       }},
+      {"render_out_is_the_scenario",
+       [](const fs::path& d) {
+         auto inv = RenderCase(d, {}, {});
+         inv.args[3] = inv.args[1];
+         inv.expect = {inv.args[1] + ": is the scenario file"};
+         return inv;
+       }},
+      {"run_out_holds_the_scenario_as_summary_json",
+       [](const fs::path& d) {
+         // (a folder other than out/: the table checks that no out/ appears)
+         fs::create_directory(d / "res");
+         const std::string s = WriteScenario(d / "res", ShortScenario(), "summary.json");
+         return Invocation{
+             {"run", s, "--no-progress", "--overwrite", "--out", (d / "res").string()},
+             {s + ": is the scenario file"}};
+       }},
+      {"render_out_not_named_mp4",
+       [](const fs::path& d) {
+         Write(d / "notes.txt", "the user's notes\n");
+         auto inv = RenderCase(
+             d, {}, {(d / "notes.txt").string(), "is not named as an MP4", "ending in .mp4"});
+         inv.args[3] = (d / "notes.txt").string();
+         return inv;
+       }},
+      // ---- the lock file's name taken by something that is not a stratosat lock ----
+      {"run_lock_name_holds_a_users_file",
+       [](const fs::path& d) {
+         fs::create_directory(d / "res");
+         Write(d / "res" / ".stratosat.lock", "the user's notes\n");
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+                            (d / "res").string()},
+                           {(d / "res" / ".stratosat.lock").string(),
+                            "not a stratosat lock file and is left alone"}};
+       }},
+      {"run_lock_name_is_a_hard_link",
+       [](const fs::path& d) {
+         fs::create_directory(d / "res");
+         Write(d / "precious", "precious\n");
+         fs::create_hard_link(d / "precious", d / "res" / ".stratosat.lock");
+         return Invocation{{"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out",
+                            (d / "res").string()},
+                           {".stratosat.lock", "has other names (hard links)"}};
+       }},
+      // ---- folders that take no files, paths too long: the user's errors, nothing left ----
+      {"run_out_in_procfs",
+       [](const fs::path& d) {
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", "/proc/self"},
+             {"/proc/self", "no file can be created in the folder /proc/self"}};
+       }},
+      {"run_out_too_long_for_its_files",
+       [](const fs::path& d) {
+         // a new folder whose path fits PATH_MAX (4096 bytes with the NUL) but not with the
+         // temporary names of its files (45 bytes more): refused, and the folder is not left behind
+         std::string deep = d.string();
+         while (deep.size() + 201 < 4000) deep += "/" + std::string(200, 'd');
+         fs::create_directories(deep);
+         const std::string out = deep + "/" + std::string(4070 - deep.size() - 1, 'o');
+         return Invocation{
+             {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", out},
+             {"the name is too long"}};
+       }},
+      {"render_ffmpeg_on_path_is_a_folder",
+       [](const fs::path& d) {
+         fs::create_directories(d / "bin" / "ffmpeg");
+         auto inv = RenderCase(d, {}, {"ffmpeg", "not found on PATH"});
+         inv.how.env = {"PATH=" + (d / "bin").string()};
+         return inv;
        }},
       // ---- render: every check before the first frame (issue 8, section 2) ----
       {"render_fps_zero",
@@ -1234,6 +1390,129 @@ TEST(CliTest, RenderInterruptedThroughTheProcessGroup) { CheckRenderInterrupted(
 TEST(CliTest, RenderTerminatedThroughTheProcessGroup) { CheckRenderInterrupted(SIGTERM, true); }
 
 TEST(CliTest, RenderHungUp) { CheckRenderInterrupted(SIGHUP, false); }
+
+// a SIGINT sent at once, while the program is still being loaded (blocked until main, as it would
+// otherwise have to be sent in the few milliseconds before main): every subcommand ends with
+// exit code 4 and the interrupted message, not killed by the signal; validate and export-mjcf
+// write nothing, run writes its initial state (status "interrupted")
+TEST(CliTest, SignalDuringStartUpEndsEverySubcommandWithExitCode4) {
+  const fs::path dir = TempDir("cli_early_signal");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.blocked_signal = SIGINT;
+  const std::vector<std::vector<std::string>> commands = {
+      {"export-mjcf", "--out", (dir / "m.xml").string()},
+      {"validate", "--out", (dir / "v.json").string()},
+      {"render", s, "--out", (dir / "v.mp4").string(), "--size", "160x120", "--no-progress"},
+      {"run", s, "--no-progress", "--out", (dir / "out").string()}};
+  for (const auto& args : commands) {
+    SCOPED_TRACE(args[0]);
+    if (args[0] == "render" && !HaveProgram("ffmpeg")) continue;
+    const CliProcess p = StartCli(args, dir, how);
+    SignalCli(p, SIGINT);
+    const CliResult r = WaitCli(p);
+    EXPECT_EQ(r.term_signal, 0) << "killed by the signal";
+    EXPECT_EQ(r.exit_code, 4) << r.err;
+    EXPECT_NE(r.err.find("interrupted by SIGINT"), std::string::npos) << r.err;
+    if (args[0] == "run") {
+      EXPECT_EQ(ReadJson(dir / "out" / "summary.json")["status"], "interrupted");
+      EXPECT_EQ(ReadJson(dir / "out" / "summary.json")["timeseries_rows"], 1);
+    } else {
+      EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// a path that is not UTF-8 (Linux paths are bytes): recorded in summary.json with U+FFFD in place
+// of the bytes, instead of failing the JSON after the whole run (it was "internal error", exit 1)
+TEST(CliTest, PathsThatAreNotUtf8AreRecordedWithReplacementCharacters) {
+  const fs::path dir = TempDir("cli_bytes");
+  const std::string s = WriteScenario(dir, ShortScenario(), "s\xff.toml");
+  const CliResult r = RunCli(RunArgs(s, dir), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = ReadJson(dir / "out" / "summary.json");
+  EXPECT_EQ(j["scenario"], (dir / "s\xef\xbf\xbd.toml").string());
+  EXPECT_EQ(nlohmann::json::parse(r.out), j);
+  fs::remove_all(dir);
+}
+
+// closed standard streams (`>&-`) are not reused by the output files: the pair stays one run's,
+// and a closed stdout is still an output error (exit 5) after the results are written
+TEST(CliTest, ClosedStandardStreamsAreNotTakenByOutputs) {
+  if (!HaveProgram("sha256sum")) GTEST_SKIP() << "sha256sum not installed";
+  const fs::path dir = TempDir("cli_closed_streams");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.closed_fds = {0, 1, 2};
+  const CliResult r = RunCli(RunArgs(s, dir), dir, 0, {}, std::chrono::milliseconds(0), how);
+  EXPECT_EQ(r.term_signal, 0);
+  EXPECT_EQ(r.exit_code, 5);  // the summary could not go to the closed stdout
+  const fs::path out = dir / "out";
+  EXPECT_EQ(Entries(out), (std::set<std::string>{"summary.json", "timeseries.csv"}));
+  EXPECT_EQ(ReadJson(out / "summary.json")["timeseries_sha256"], Sha256sum(out / "timeseries.csv"));
+  EXPECT_EQ(ReadText((out / "timeseries.csv").string()).substr(0, 4), "t_s,");
+  fs::remove_all(dir);
+}
+
+// a link to a device (as /dev/stdout is) is written through by export-mjcf and validate: the link
+// and the device stay as they were
+TEST(CliTest, LinkToADeviceIsWrittenThrough) {
+  const fs::path dir = TempDir("cli_dev_link");
+  fs::create_symlink("/dev/null", dir / "null.xml");
+  const CliResult r = RunCli({"export-mjcf", "--out", (dir / "null.xml").string()}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(dir / "null.xml"));
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"null.xml"});
+  fs::remove_all(dir);
+}
+
+// a render into its default folder out/NAME/ that ends without a video (interrupted at once, or
+// refused) leaves no empty folder behind
+TEST(CliTest, RenderThatWritesNothingLeavesNoDefaultFolder) {
+  if (!HaveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path dir = TempDir("cli_render_default");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  CliEnv how;
+  how.blocked_signal = SIGTERM;
+  const CliProcess p = StartCli({"render", s, "--size", "160x120", "--no-progress"}, dir, how);
+  SignalCli(p, SIGTERM);
+  const CliResult r = WaitCli(p);
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});
+  fs::remove_all(dir);
+}
+
+// ffmpeg that exits 0 without a whole MP4 (a stand-in that writes nothing; the real one when a
+// file-size limit cuts its trailer): exit code 5, the message names the video, nothing is left
+TEST(CliTest, VideoThatFfmpegLeftIncompleteIsAnOutputError) {
+  if (!HaveProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg not installed";
+  const fs::path dir = TempDir("cli_bad_video");
+  const std::string s = WriteScenario(dir, ShortScenario());
+  const std::vector<std::string> args = {
+      "render", s,       "--out", (dir / "v.mp4").string(), "--size", "160x120", "--speed",
+      "1",      "--fps", "10",    "--no-progress"};
+  fs::create_directory(dir / "bin");
+  Write(dir / "bin" / "ffmpeg", "#!/bin/sh\ncat >/dev/null\nexit 0\n");
+  fs::permissions(dir / "bin" / "ffmpeg", fs::perms::owner_all);
+  CliEnv fake;
+  fake.env = {"PATH=" + (dir / "bin").string() + ":/usr/bin:/bin"};
+  CliResult r = RunCli(args, dir, 0, {}, std::chrono::milliseconds(0), fake);
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_NE(r.err.find((dir / "v.mp4").string() + ": ffmpeg reported success, but the video"),
+            std::string::npos)
+      << r.err;
+  fs::remove_all(dir / "bin");
+  // the real ffmpeg under a 4 kB file-size limit
+  CliEnv limited;
+  limited.file_size_limit = 4096;
+  r = RunCli(args, dir, 0, {}, std::chrono::milliseconds(0), limited);
+  EXPECT_EQ(r.term_signal, 0);
+  EXPECT_EQ(r.exit_code, 5) << r.err;
+  EXPECT_EQ(Entries(dir), std::set<std::string>{"scenario.toml"});
+  fs::remove_all(dir);
+}
 
 TEST(CliTest, TwoRendersIntoOneFileBothGiveADecodableVideo) {
   if (!HaveProgram("ffmpeg") || !HaveProgram("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe missing";
