@@ -644,7 +644,8 @@ const std::vector<CliCase>& Cases() {
        [](const fs::path& d) {
          return Invocation{
              {"run", WriteScenario(d, ShortScenario()), "--no-progress", "--out", "/proc/self"},
-             {"/proc/self", "no file can be created in the folder /proc/self"}};
+             // root: "no file can be created in the folder" (ENOENT), others: "not writable"
+             {"/proc/self", "(accepted: a folder you can write to)"}};
        }},
       {"run_out_too_long_for_its_files",
        [](const fs::path& d) {

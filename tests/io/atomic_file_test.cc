@@ -497,9 +497,11 @@ TEST_F(AtomicFileTest, EnsureDirectoryReportsWhatItCreatedAndRemovesItWhenEmpty)
   EXPECT_EQ(EnsureDirectory(P("n/m")), (std::vector<std::string>{P("n"), P("n/m")}));
   RemoveEmptyFolders({P("n"), P("n/m")});
   EXPECT_FALSE(fs::exists(dir_ / "n"));
-  // a file system that takes no new folder (procfs): the user's error, named
-  ExpectHas(InputErrorOf([] { EnsureDirectory("/proc/self/stratosat_test"); }),
-            "no folder can be created in /proc/self");
+  // a file system that takes no new folder (procfs): the user's error, named ("no folder can be
+  // created in /proc/self" for root, "/proc/self is not writable" for others)
+  const std::string proc = InputErrorOf([] { EnsureDirectory("/proc/self/stratosat_test"); });
+  ExpectHas(proc, "/proc/self");
+  ExpectHas(proc, "(accepted: a folder you can write to)");
 }
 
 // /dev/tty in a process without a controlling terminal: a device that is not there, not "a FIFO

@@ -200,7 +200,10 @@ TEST_F(OutputFolderTest, FoldersItCreatedAreRemovedWhenLeftEmpty) {
 
 // procfs and names too long for the lock: the user's errors (exit 2), not write errors
 TEST_F(OutputFolderTest, FolderThatTakesNoLockIsTheUsersError) {
-  EXPECT_NE(InputErrorOf([] { OutputFolder f("/proc/self"); }).find("no file can be created"),
+  // root: "no file can be created in the folder" (ENOENT); others: "not writable" (EACCES)
+  EXPECT_NE(InputErrorOf([] {
+              OutputFolder f("/proc/self");
+            }).find("(accepted: a folder you can write to)"),
             std::string::npos);
 }
 
