@@ -45,6 +45,7 @@ stratosat_test(control/controller_error_test stratosat_control)
 stratosat_test(control/controller_preconditions_test stratosat_control)
 
 stratosat_test(io/scenario_test stratosat_sim)
+stratosat_test(io/toml_input_test stratosat_io)
 stratosat_test(io/atomic_file_test stratosat_io)
 stratosat_test(io/output_folder_test stratosat_io)
 stratosat_test(io/sha256_test stratosat_io)

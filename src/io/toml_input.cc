@@ -52,6 +52,65 @@ std::string Join(const std::vector<std::string>& v) {
   return s;
 }
 
+// The deepest key of a TOML text, in components ("a.b.c" = 3; a table header counts as its key),
+// and the line where it is. toml++ limits nested values (arrays, inline tables: 256), not dotted
+// keys, and builds one nested table per component: a 200 kB line "[a.a.a. ...]" recursed deep
+// enough to overflow the stack. Counted without parsing: the dots outside strings and comments
+// between the start of a key (a line, '[', '{' or ',') and the '=' or ']' that ends it. Dots of
+// numbers in values (1.5, 07:32:00.5) are one per value between commas, so they never count for
+// more than 2; a valid stratosat file has keys of at most 2 components.
+int DeepestKey(const std::string& x, int* line_of_deepest) {
+  int deepest = 0, line = 1, dots = 0;
+  size_t i = 0;
+  const size_t n = x.size();
+  auto end_key = [&] {
+    if (dots + 1 > deepest) {
+      deepest = dots + 1;
+      *line_of_deepest = line;
+    }
+    dots = 0;
+  };
+  while (i < n) {
+    const char c = x[i];
+    if (c == '#') {  // a comment, to the end of the line
+      while (i < n && x[i] != '\n') ++i;
+      continue;  // the newline ends the key as any other
+    } else if (c == '"' || c == '\'') {
+      // a string: basic ("...", with escapes) or literal ('...'), single- or multi-line
+      const bool multi = x.compare(i, 3, std::string(3, c)) == 0;
+      i += multi ? 3 : 1;
+      while (i < n) {
+        if (c == '"' && x[i] == '\\') {
+          i += 2;
+          continue;
+        }
+        if (x[i] == '\n') ++line;
+        if (x[i] == c && (!multi || x.compare(i, 3, std::string(3, c)) == 0)) {
+          i += multi ? 3 : 1;
+          break;
+        }
+        ++i;
+      }
+      continue;
+    } else if (c == '\n') {
+      ++line;
+      dots = 0;
+    } else if (c == '[' || c == '{' || c == ',') {
+      dots = 0;
+    } else if (c == '.') {
+      ++dots;
+    } else if (c == '=' || c == ']') {
+      end_key();
+    }
+    ++i;
+  }
+  return deepest;
+}
+
+// far beyond any key of ours (2), far below what toml++'s recursion survives (its 256 nested
+// values of 16 components each stay below 5000 levels; 20000 were measured to parse)
+constexpr int kMaxKeyComponents = 16;
+
 }  // namespace
 
 std::string RangeText(const std::string& key, double lo, bool lo_open, double hi,
@@ -61,6 +120,13 @@ std::string RangeText(const std::string& key, double lo, bool lo_open, double hi
 }
 
 TomlInput::TomlInput(const std::string& text, const std::string& name) : name_(name) {
+  int line = 0;
+  if (const int depth = DeepestKey(text, &line); depth > kMaxKeyComponents) {
+    throw InputError(name, "line " + std::to_string(line),
+                     "a key of " + std::to_string(depth) + " dotted components",
+                     "keys of at most " + std::to_string(kMaxKeyComponents) +
+                         " components ([section] key = value)");
+  }
   try {
     root_ = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
