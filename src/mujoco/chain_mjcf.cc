@@ -73,7 +73,6 @@ std::string BuildChainMjcf(const Params& p, const ChainSpec& spec, double h0) {
   const double rudder_span = std::sqrt(2.0 * std::max(p.S_R, 1e-6));
   const double rudder_chord = std::max(p.S_R, 1e-6) / rudder_span;
   const double tether_display_radius = 8.0;
-  const Vec3 c_sail = PaperToWorld({0.0, 0.0, p.z_OC});
   const Vec3 a_sail = PaperToWorld({p.x_OA, 0.0, p.z_OA});
   const Vec3 a_rudder = PaperToWorld({p.x_OR, 0.0, p.z_OR});
   const Vec3 down = PaperAxis(2);
@@ -102,14 +101,15 @@ std::string BuildChainMjcf(const Params& p, const ChainSpec& spec, double h0) {
   Set(option, "gravity", "0 0 0");
   Set(option, "density", "0");
   Set(option, "viscosity", "0");
-  // PGS: the two level constraints are equalities only, and the dual 2 x 2 problem is far cheaper
-  // than Newton's primal nv x nv Hessian for a long chain (measured: 28 against 72 us at N = 20)
-  Set(option, "solver", "PGS");
-  Set(option, "iterations", "50");
-  Set(option, "tolerance", "1e-12");
+  // the model has no constraint (the sail's gimbal is free, chain_mjcf.h): the constraint stage,
+  // its warm start and the actuation stage are off, as in mjcf_builder.cc
   XMLElement* flag = Add(option, "flag");
   Set(flag, "contact", "disable");
   Set(flag, "gravity", "disable");
+  Set(flag, "constraint", "disable");
+  Set(flag, "warmstart", "disable");
+  Set(flag, "clampctrl", "disable");
+  Set(flag, "actuation", "disable");
   Set(Add(root, "size"), "nuserdata", "1");
   XMLElement* stat = Add(root, "statistic");
   Set(stat, "extent", "16000");
@@ -184,17 +184,29 @@ std::string BuildChainMjcf(const Params& p, const ChainSpec& spec, double h0) {
     Set(geom, "rgba", "0.85 0.85 0.85 1");
     parent = seg;
   }
+  // the sail as in mjcf_builder.cc: its mass m_S as a point welded to the last segment's lower end
+  // O_S (sail_mass, no joint; MuJoCo refuses a body without rotational inertia, hence 1e-9 kg m^2),
+  // and two light turning bodies at O_S: sail_gimbal on the two free level hinges, and sail on the
+  // yaw hinge with J_z about every axis (chain_mjcf.h: why the sail stays level)
+  XMLElement* sail_mass = Add(parent, "body");
+  Set(sail_mass, "name", kSailMass);
+  Set(sail_mass, "pos", V(seg_end));
+  Inertial(sail_mass, {0, 0, 0}, p.m_S - 2 * kYawBodyMass, 1e-9, 1e-9, 1e-9);
   XMLElement* gimbal = Add(parent, "body");
   Set(gimbal, "name", kSailGimbal);
   Set(gimbal, "pos", V(seg_end));
   Joint(gimbal, kLevelBeta, "hinge", PaperToWorld({1, 0, 0}));
   Joint(gimbal, kLevelAlpha, "hinge", PaperToWorld({0, 1, 0}));
-  Inertial(gimbal, c_sail, p.m_S - kYawBodyMass, j, j, j);
+  // the gimbal light in every axis: in a chain it turns about the vertical with the last segment's
+  // twist (two hinges cannot undo a general rotation), and J_z there would load the chain with an
+  // inertia the paper's level sail does not have (the rigid model's gimbal never turns: J is
+  // harmless there, chain_mjcf_test compares the two mass matrices with this difference)
+  Inertial(gimbal, {0, 0, 0}, kYawBodyMass, 1e-9, 1e-9, 1e-9);
   XMLElement* sail = Add(gimbal, "body");
   Set(sail, "name", kSail);
   Set(sail, "pos", "0 0 0");
   Joint(sail, kYaw, "hinge", PaperToWorld({0, 0, 1}));
-  Inertial(sail, c_sail, kYawBodyMass, j, j, j);
+  Inertial(sail, {0, 0, 0}, kYawBodyMass, j, j, j);
   XMLElement* wing = Add(sail, "geom");
   Set(wing, "name", "wing");
   Set(wing, "type", "box");
@@ -209,30 +221,6 @@ std::string BuildChainMjcf(const Params& p, const ChainSpec& spec, double h0) {
   Set(rudder, "size", F(rudder_chord / 2) + " 0.02 " + F(rudder_span / 2));
   Set(rudder, "rgba", "0.85 0.1 0.1 1");
 
-  // the level hinges follow the sums of the relative tether angles: fixed tendons
-  // level - sum_i seg_i held at 0 (their length at qpos0 = 0) with the rigid model's solimp
-  XMLElement* tendon = Add(root, "tendon");
-  XMLElement* equality = Add(root, "equality");
-  const char* which[2] = {"beta", "alpha"};
-  const char* level[2] = {kLevelBeta, kLevelAlpha};
-  for (int w = 0; w < 2; ++w) {
-    const std::string name = std::string("level_") + which[w];
-    XMLElement* fixed = Add(tendon, "fixed");
-    Set(fixed, "name", name);
-    XMLElement* jl = Add(fixed, "joint");
-    Set(jl, "joint", level[w]);
-    Set(jl, "coef", "1");
-    for (int i = 0; i < n; ++i) {
-      XMLElement* js = Add(fixed, "joint");
-      Set(js, "joint", ChainJointName(i, which[w]));
-      Set(js, "coef", "-1");
-    }
-    XMLElement* eq = Add(equality, "tendon");
-    Set(eq, "name", name);
-    Set(eq, "tendon1", name);
-    Set(eq, "polycoef", "0 0 0 0 0");
-    Set(eq, "solimp", "0.9999 0.9999 0.001 0.5 2");
-  }
   XMLElement* actuator = Add(root, "actuator");
   XMLElement* gen = Add(actuator, "general");
   Set(gen, "name", kRudder);

@@ -9,33 +9,30 @@
 //         └─ seg1  hinge seg1_alpha, seg1_beta [, slide seg1_stretch]  (node 1)
 //            ...
 //            └─ seg{N-1} ...
-//               └─ sail_gimbal (at node N = O_S; the sail's mass m_S)
-//                  │  hinge sail_level_beta  = sum_i seg{i}_beta    } fixed tendons held at 0 by
-//                  │  hinge sail_level_alpha = sum_i seg{i}_alpha   } tendon equality constraints
-//                  └─ sail (J_z and the sail's shape), hinge sail_yaw (qpos = paper psi)
+//               ├─ sail_mass   (no joint: the sail's mass m_S as a point at node N = O_S)
+//               └─ sail_gimbal (at O_S; light: 1e-9 kg, 1e-9 kg m^2)
+//                  │  hinge sail_level_beta, sail_level_alpha   free hinges, no constraint
+//                  └─ sail (at O_S; light, J_z about every axis, the sail's shape)
+//                       hinge sail_yaw (the sail's heading is the paper's psi)
 //
 // Segment i is a uniform rod of length L = l / N and mass m_T / N hanging from node i, with the
 // inertia of a uniform rod about its centre (m L^2 / 12 across, m r^2 / 2 along). Its two hinges
 // have the rigid model's axes (mjcf_builder.h: alpha about the paper's -y, then beta about the
 // paper's -x), relative to the segment above: for N = 1 the tree, the masses, the inertias, the
-// axes and the two level constraints are the rigid model's (mjcf_builder.h), so the chain of one
-// segment is the same mechanical system in the same coordinates.
+// axes and the sail's bodies are the rigid model's (mjcf_builder.h), so the chain of one segment is
+// the same mechanical system in the same coordinates.
 // Stretch (ChainSpec::EA > 0): a slide joint along the segment's axis at its upper node, stiffness
 // k = EA / L (a linear-elastic rod, Hooke's law F = EA strain) and damping c = 2 zeta sqrt(k m_seg)
 // (zeta: the damping ratio of one segment's mass on its spring). Inextensible without EA.
 //
-// How the sail stays level (the paper's assumption): the rigid model's level hinges undo the
-// tether's rotation exactly. For a chain, the sail hangs from the last segment, whose orientation
-// is the product of the N relative hinge rotations; the level hinges are tied to the SUMS of the
-// relative alpha and of the relative beta angles (fixed tendons, MuJoCo's linear combinations of
-// joint positions, held at zero). That undoes the last segment's absolute tilt exactly when the
-// chain moves in one vertical plane (rotations about one axis add) and otherwise to second order:
-// the residual tilt is of the order of the products alpha_i beta_j of the angles (a few 1e-5 rad
-// at the paper's 0.01 rad angles). We tie the sail to the last segment rather than to the chord
-// because the sail physically hangs from the last segment (its gimbal is there); the chord would
-// need a constraint on positions (nonlinear in the joints). With the sail's centre of mass at O_S
-// (z_OC = 0, Table 1) the tilt does not enter the dynamics except by moving the aerodynamic
-// centres by (1 - cos tilt) ~ 1e-9 of their arms.
+// How the sail stays level (the paper's assumption): as in the rigid model (mjcf_builder.h), with no
+// constraint. The sail hangs from the last segment on a free gimbal at its centre of mass O_S, its
+// mass sits on the segment (sail_mass), its light yaw body has J_z about every axis, and the
+// engine applies only the vertical part of the moment of its loads (chain_sim.h): by Euler's
+// equations it turns only about the vertical, so started level it stays level whatever the chain
+// does, to rounding (chain_sim_test). Its kinetic energy is then 1/2 m_S |O_S'|^2 + 1/2 J_z psi'^2,
+// the paper's, for any N. The gimbal's angles are whatever undoes the last segment's tilt; they
+// carry no energy (ChainSim::SetStraightState sets them level).
 // Gravity is off in the model (chain_sim.h applies per-segment gravity), contacts off, every
 // inertia explicit, as in mjcf_builder.h.
 #ifndef STRATOSAT_MUJOCO_CHAIN_MJCF_H_

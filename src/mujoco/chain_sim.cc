@@ -33,6 +33,7 @@ ChainSim::ChainSim(const Params& p, const ChainSpec& spec, double timestep) : p_
   const mjModel* m = m_.get();
   body_balloon_ = Need(m, mjOBJ_BODY, kBalloon);
   body_gimbal_ = Need(m, mjOBJ_BODY, kSailGimbal);
+  body_sail_mass_ = Need(m, mjOBJ_BODY, kSailMass);
   body_sail_ = Need(m, mjOBJ_BODY, kSail);
   if (!spec.fixed_balloon) {
     const char* names[3] = {kBalloonX, kBalloonY, kBalloonZ};
@@ -251,17 +252,22 @@ void ChainSim::ApplyLoads(mjtNum* qfrc) {
     }
     force_P(b, f, d->xipos + 3 * b);
   }
-  // sail: one wrench at O_S on the yaw body (force_callbacks.cc's ApplySailLoads)
+  // sail: one wrench at O_S on the yaw body (force_callbacks.cc's ApplySailLoads): the force sum,
+  // and of the moment of each force about O_S (its offset in the sail frame rotated by the sail's
+  // orientation) only the vertical part; the horizontal moments the paper's level sail never feels
+  // (chain_mjcf.h)
   {
     const int sail = body_sail_;
+    double f_sum[3] = {0, 0, 0}, tau[3] = {0, 0, 0};
     auto add = [&](const Vec3& f_P, double x, double z) {
-      mjtNum f[3], r[3], local[3], pt[3];
+      mjtNum f[3], r[3], local[3], rf[3];
       PaperToWorld(f_P.data(), f);
       const double off_S[3] = {x, 0.0, z};
       PaperToWorld(off_S, local);
       mju_rotVecMat(r, local, d->xmat + 9 * sail);
-      for (int i = 0; i < 3; ++i) pt[i] = d->xpos[3 * sail + i] + r[i];
-      AddForce(sail, f, pt);
+      mju_cross(rf, r, f);
+      mju_addTo3(f_sum, f);
+      mju_addTo3(tau, rf);
     };
     if (loads_ & kChainGravityBuoyancy) add({0, 0, p_.m_S * air.g_S}, 0.0, p_.z_OC);
     if (relax_ > 0)
@@ -273,6 +279,8 @@ void ChainSim::ApplyLoads(mjtNum* qfrc) {
       if (loads_ & kChainBodyAero) add(a.A_S, p_.x_OA, p_.z_OA);
       if (loads_ & kChainRudder) add(a.A_R, p_.x_OR, p_.z_OR);
     }
+    AddForce(sail, f_sum, d->xpos + 3 * sail);
+    w_[static_cast<size_t>(sail)].tau[2] += tau[2];  // a pure moment: the same about any point
   }
   // the external force on everything below the balloon, before the subtree sums
   below_force_W_ = {0, 0, 0};
@@ -434,7 +442,8 @@ double ChainSim::Energy() {
   WorldToPaper(d->xipos + 3 * body_balloon_, z_B);
   double pe = (p_.B - p_.Weight()) * z_B[2];
   for (int b : body_seg_) pe -= m->body_mass[b] * p_.g_T * z_rel(b);
-  pe -= (m->body_mass[body_gimbal_] + m->body_mass[body_sail_]) * p_.g_S * z_rel(body_gimbal_);
+  pe -= (m->body_mass[body_sail_mass_] + m->body_mass[body_gimbal_] + m->body_mass[body_sail_]) *
+        p_.g_S * z_rel(body_gimbal_);
   return ke + pe;
 }
 

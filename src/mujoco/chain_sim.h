@@ -14,7 +14,8 @@
 //            density and wind there, the segment's own direction and its centre's velocity,
 //            times its length (one point per segment)
 //   sail     weight m_S g_S at O_S + z_OC, sail and rudder forces of model/aero.h (psi: the sail's
-//            heading), as in force_callbacks.cc
+//            heading), as in force_callbacks.cc: their sum at O_S and the vertical part of their
+//            moment about O_S (chain_mjcf.h: the sail on its free gimbal stays level)
 // The wrenches become generalized forces in O(N): each body's wrench about the tree's reference
 // point (MuJoCo's subtree_com of the root), summed over subtrees, dotted with the dofs' cdof.
 //
@@ -129,7 +130,7 @@ class ChainSim {
   long steps_ = 0;
   double t0_ = 0;
   // indices
-  int body_balloon_ = -1, body_gimbal_ = -1, body_sail_ = -1;
+  int body_balloon_ = -1, body_gimbal_ = -1, body_sail_ = -1, body_sail_mass_ = -1;
   std::vector<int> body_seg_;
   int dof_balloon_[3] = {-1, -1, -1};
   std::vector<int> qpos_alpha_, qpos_beta_, dof_alpha_, dof_beta_, dof_stretch_;

@@ -26,8 +26,9 @@ TEST(ChainMjcf, LoadsForAnyNumberOfSegments) {
       ModelPtr m = LoadMjcfText(BuildChainMjcf(p, spec), "chain");
       const int per = EA > 0 ? 3 : 2;
       EXPECT_EQ(m->nv, 3 + per * n + 3) << n;
-      EXPECT_EQ(m->neq, 2);
-      EXPECT_EQ(m->ntendon, 2);
+      // no constraint: the sail's gimbal is free (chain_mjcf.h)
+      EXPECT_EQ(m->neq, 0);
+      EXPECT_EQ(m->ntendon, 0);
       // total mass: balloon, tether, sail (the yaw body's 1e-9 kg included), to rounding
       double mass = 0;
       for (int b = 0; b < m->nbody; ++b) mass += m->body_mass[b];
@@ -60,8 +61,32 @@ TEST(ChainMjcf, OneSegmentHasTheRigidMassMatrix) {
   Eigen::Matrix<double, 8, 8> Mc, Mr;
   mj_fullM(chain.get(), Mc.data(), dc->qM);
   mj_fullM(rigid.get(), Mr.data(), dr->qM);
-  // same bodies, masses and axes: equal to rounding of the largest entry (1.5e12 kg m^2)
-  EXPECT_LT((Mc - Mr).cwiseAbs().maxCoeff(), 1e-13 * Mr.cwiseAbs().maxCoeff());
+  // same bodies, masses and axes, but for the gimbal's inertia: J_z about every axis in the rigid
+  // model, 1e-9 kg m^2 in the chain (chain_mjcf.cc says why). A spherical inertia J adds J a_i.a_j
+  // to M_ij for every pair of hinges i, j that turn it (world axes a: MuJoCo's cdof), so
+  // Mr - Mc = (J_z - 1e-9) a_i.a_j over tether_alpha, tether_beta and the two level hinges
+  const int gimbal = mj_name2id(rigid.get(), mjOBJ_BODY, "sail_gimbal");
+  ASSERT_GE(gimbal, 0);
+  Eigen::Matrix<double, 8, 8> expected = Eigen::Matrix<double, 8, 8>::Zero();
+  for (int i = 0; i < 8; ++i) {
+    for (int j = 0; j < 8; ++j) {
+      // dofs whose motion turns the gimbal: its own and its ancestors' hinges
+      auto turns = [&](int dof) {
+        for (int b = gimbal; b > 0; b = rigid->body_parentid[b]) {
+          if (rigid->dof_bodyid[dof] == b)
+            return rigid->jnt_type[rigid->dof_jntid[dof]] == mjJNT_HINGE;
+        }
+        return false;
+      };
+      if (!turns(i) || !turns(j)) continue;
+      const mjtNum* ai = dr->cdof + 6 * i;
+      const mjtNum* aj = dr->cdof + 6 * j;
+      expected(i, j) = (p.J_z - 1e-9) * (ai[0] * aj[0] + ai[1] * aj[1] + ai[2] * aj[2]);
+    }
+  }
+  ASSERT_GT(expected.cwiseAbs().maxCoeff(), 100.0);  // the difference is there, J_z = 226.9
+  // the rest equal to rounding of the largest entry (1.5e12 kg m^2)
+  EXPECT_LT((Mr - Mc - expected).cwiseAbs().maxCoeff(), 1e-13 * Mr.cwiseAbs().maxCoeff());
 }
 
 TEST(ChainMjcf, RejectsBadSpecs) {

@@ -118,12 +118,12 @@ TEST(ChainSim, OneSegmentIsTheRigidModel) {
   // the same at 1e-9 rad in the angles: rounding grown over 20000 steps, far below any model error
   EXPECT_LE(max_dbeta, 1e-9);
   EXPECT_LE(max_dpsi, 1e-9);
-  // the observed yaw is the sail's heading; it differs from the hinge angle by the tilt the soft
-  // level constraints leave (solimp 0.9999, at the first steps of the swing): measured 2.6e-7 rad
-  EXPECT_LE(max_heading, 1e-6);
+  // the observed yaw is the sail's heading; for one segment the gimbal never turns about the
+  // vertical, so it is the hinge angle to rounding (measured 1.6e-12 rad)
+  EXPECT_LE(max_heading, 1e-9);
 }
 
-TEST(ChainSim, SailStaysLevelInAPlaneAndNearlyOutOfIt) {
+TEST(ChainSim, SailStaysLevel) {
   const Params& p = PaperParams();
   ChainSpec spec;
   spec.segments = 10;
@@ -138,9 +138,8 @@ TEST(ChainSim, SailStaysLevelInAPlaneAndNearlyOutOfIt) {
     sim.Step();
     tilt_plane = std::max(tilt_plane, sim.MaxLevelTilt());
   }
-  // in the vertical x-z plane the relative angles add: level to the constraint solver's accuracy
-  // (solimp 0.9999: violations of order 1e-8 rad at the paper's step, as the rigid model's)
-  EXPECT_LT(tilt_plane, 1e-6);
+  // in the vertical x-z plane nothing turns the sail off the vertical: level to rounding
+  EXPECT_LT(tilt_plane, 1e-12);
   sim.SetStraightState(Tilted());
   double tilt_3d = 0, angle = 0;
   for (int k = 0; k < 3000; ++k) {
@@ -151,9 +150,11 @@ TEST(ChainSim, SailStaysLevelInAPlaneAndNearlyOutOfIt) {
   }
   std::printf("level tilt: in plane %.3g rad, 3D %.3g rad at angles up to %.3g rad\n", tilt_plane,
               tilt_3d, angle);
-  // out of the plane the residual tilt is second order in the angles (chain_mjcf.h): below
-  // angle^2, the products alpha_i beta_j of angles up to `angle`
-  EXPECT_LT(tilt_3d, angle * angle);
+  // out of the plane the free gimbal keeps it level too (chain_mjcf.h); what is left is the
+  // rounding of MuJoCo's mass matrix factorization, whose entries of 1e12 kg m^2 carry 1e-4 kg m^2
+  // against the sail's J_z = 227 kg m^2: 4e-7 of the level hinges' accelerations (measured 1.5e-8
+  // rad). The constrained tree of before left 2e-7 rad, second order in the angles.
+  EXPECT_LT(tilt_3d, 1e-7);
 }
 
 TEST(ChainSim, ConservesEnergyWithoutDragAndDamping) {
@@ -285,9 +286,9 @@ TEST(ChainSim, ExtensibleTetherStartsAtItsStaticStretch) {
   std::printf("stretch %.6f m, length %.6f m, top tension %.9f N (weight %.9f N)\n", stretch,
               r.back()[2] - r.front()[2], sim.TopTension(), weight);
   // an equilibrium: after 100 s nothing has moved beyond rounding (positions of 3.5e4 m carry
-  // 1e-11 m; the level constraints' soft solve leaves 1e-9 of the tension)
+  // 1e-11 m and the tension 1e-16 of its 1e3 N)
   EXPECT_NEAR(r.back()[2] - r.front()[2], p.l + stretch, 1e-6);
-  EXPECT_NEAR(sim.TopTension(), weight, 1e-6 * weight);
+  EXPECT_NEAR(sim.TopTension(), weight, 1e-9 * weight);
   EXPECT_GT(stretch, 150.0);  // 1.3% of 15 km: the line's real stretch under its load
 }
 
