@@ -51,7 +51,8 @@ target_sources(stratosat_env PRIVATE env/gridded_wind.cc)
 target_sources(stratosat_env PRIVATE env/globe_wind.cc)
 target_link_libraries(stratosat_env PRIVATE stratosat_netcdf)
 
-add_library(stratosat_analytic analytic/lagrange_model.cc analytic/analytic_plant.cc)
+add_library(stratosat_analytic analytic/lagrange_model.cc analytic/analytic_plant.cc
+            analytic/chain_dynamics.cc analytic/analytic_chain.cc)
 target_link_libraries(stratosat_analytic PUBLIC stratosat_model Eigen3::Eigen)
 target_sources(stratosat_analytic PRIVATE analytic/cable_equilibrium.cc analytic/hanging_chain_modes.cc)
 

@@ -91,6 +91,13 @@ Surroundings Environment::AtBodies(double t, const Vec3& r_B, const Vec3& r_T,
   return s;
 }
 
+double Environment::GravityAt(double, const Vec3& r_P) const {
+  if (config_.atmosphere == EnvironmentConfig::Atmosphere::kUssa76) {
+    return StandardGravity(AltitudeFromPaperZ(r_P[2]));
+  }
+  return p_.g_T;
+}
+
 double Environment::DensityAt(double, const Vec3& r_P) const {
   const double h = AltitudeFromPaperZ(r_P[2]);
   if (config_.atmosphere == EnvironmentConfig::Atmosphere::kUssa76) {

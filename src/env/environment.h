@@ -54,6 +54,8 @@ class Environment : public Air {
   Surroundings AtBodies(double t, const Vec3& r_B, const Vec3& r_T, const Vec3& r_S) const override;
   double DensityAt(double t, const Vec3& r_P) const override;
   Vec3 WindAt(double t, const Vec3& r_P) const override { return wind_->At(t, r_P); }
+  // AtBodies's g_T for a tether midpoint at r_P, without the rest of its lookups
+  double GravityAt(double t, const Vec3& r_P) const override;
   const std::vector<double>& Kinks() const override { return kinks_; }
 
   // the bodies' points of the paper coordinates q (r_B, the tether's midpoint, r_S) and their

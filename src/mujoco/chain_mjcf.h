@@ -40,22 +40,10 @@
 
 #include <string>
 
+#include "model/chain_spec.h"
 #include "model/params.h"
 
 namespace stratosat {
-
-// the segmented tether's options
-struct ChainSpec {
-  int segments = 1;                  // N >= 1
-  double EA = 0;                     // axial stiffness [N]; 0: inextensible
-  double stretch_damping_ratio = 0;  // zeta of each segment's axial spring [-] (with EA)
-  double hinge_damping = 0;          // damping of every relative hinge [N m s/rad] (tests)
-  bool fixed_balloon = false;        // the balloon welded to the world (no slides; tests)
-};
-
-// most segments accepted (the step cost grows linearly; beyond this the transverse modes of a
-// segment need steps far below the paper's 0.1 s)
-inline constexpr int kMaxChainSegments = 1000;
 
 // names of the chain's parts
 std::string ChainSegmentName(int i);                   // "seg{i}"

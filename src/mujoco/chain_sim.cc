@@ -223,7 +223,7 @@ void ChainSim::ApplyLoads(mjtNum* qfrc) {
     Vec3 f{0, 0, 0};
     if (loads_ & kChainGravityBuoyancy) {
       // N = 1: the rigid model's gravity at the rod's centre, the same point as r_T
-      const double g = n == 1 ? air.g_T : air_->AtBodies(t, k.r_B, r_i, k.r_S).g_T;
+      const double g = n == 1 ? air.g_T : air_->GravityAt(t, r_i);
       f[2] += m_seg * g;
     }
     mjtNum vel[6];

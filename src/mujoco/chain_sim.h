@@ -32,6 +32,7 @@
 #include "control/observation.h"
 #include "control/rudder_policy.h"
 #include "model/aero.h"
+#include "model/chain_report.h"
 #include "model/params.h"
 #include "model/state.h"
 #include "model/surroundings.h"
@@ -39,25 +40,6 @@
 #include "mujoco/mjcf_load.h"
 
 namespace stratosat {
-
-// which loads a ChainSim applies (bits)
-enum ChainLoads : unsigned {
-  kChainGravityBuoyancy = 1u,  // weights and buoyancy
-  kChainBodyAero = 2u,         // balloon drag and sail side force
-  kChainRudder = 4u,           // rudder force
-  kChainTetherDrag = 8u,       // the segments' drag
-  kChainAllLoads = 15u,
-};
-
-// the loads and the tension at one instant
-struct ChainReport {
-  double t = 0;            // [s]
-  Surroundings air;        // at balloon, chord midpoint and sail
-  AeroLoads aero;          // balloon, sail and rudder loads at the current delta
-  Vec3 tether_drag{};      // sum of the segments' drag, paper frame [N]
-  Vec3 sail_P{};           // O_S [m]
-  double top_tension = 0;  // [N]
-};
 
 class ChainSim {
  public:

@@ -41,6 +41,7 @@
 
 #include <string>
 
+#include "model/chain_spec.h"  // kTetherRadius
 #include "model/params.h"
 
 namespace stratosat {
@@ -67,9 +68,6 @@ inline constexpr const char* kRudder = "rudder";
 // positive mass on every moving body; sail_mass carries m_S minus twice this, so the sail's total
 // mass is m_S
 inline constexpr double kYawBodyMass = 1e-9;
-
-// radius of a tether's circular cross-section assumed for its (negligible) axial inertia [m]
-inline constexpr double kTetherRadius = 0.005;
 
 // Returns the MJCF text for parameters p. The balloon starts at altitude h0 [m] (a display default:
 // qpos is the paper's z, so any altitude can be set at run time).

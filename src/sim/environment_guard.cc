@@ -59,6 +59,10 @@ double EnvironmentGuard::DensityAt(double t, const Vec3& r_P) const {
   return Guarded(t, {{"tether point", &r_P}}, [&] { return env_->DensityAt(t, r_P); });
 }
 
+double EnvironmentGuard::GravityAt(double t, const Vec3& r_P) const {
+  return Guarded(t, {{"tether point", &r_P}}, [&] { return env_->GravityAt(t, r_P); });
+}
+
 Vec3 EnvironmentGuard::WindAt(double t, const Vec3& r_P) const {
   return Guarded(t, {{"tether point", &r_P}}, [&] { return env_->WindAt(t, r_P); });
 }

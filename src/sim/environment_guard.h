@@ -48,6 +48,7 @@ class EnvironmentGuard : public Air {
   Surroundings AtBodies(double t, const Vec3& r_B, const Vec3& r_T, const Vec3& r_S) const override;
   double DensityAt(double t, const Vec3& r_P) const override;
   Vec3 WindAt(double t, const Vec3& r_P) const override;
+  double GravityAt(double t, const Vec3& r_P) const override;
   const std::vector<double>& Kinks() const override { return env_->Kinks(); }
 
   const Environment& environment() const { return *env_; }

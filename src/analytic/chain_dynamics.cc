@@ -1,0 +1,231 @@
+#include "analytic/chain_dynamics.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace stratosat {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Matrix4d;
+using Eigen::Vector3d;
+using Eigen::Vector4d;
+
+Vec3 ToVec3(const Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Vector3d ToEigen(const Vec3& v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
+
+ChainDynamics::ChainDynamics(const Params& p, const ChainSpec& spec) : p_(p), spec_(spec) {
+  n_ = spec.segments;
+  if (n_ < 1 || n_ > kMaxChainSegments) {
+    throw std::invalid_argument("ChainDynamics: segments " + std::to_string(n_) + " outside [1, " +
+                                std::to_string(kMaxChainSegments) + "]");
+  }
+  if (spec.EA != 0 || spec.hinge_damping != 0) {
+    throw std::invalid_argument(
+        "ChainDynamics: the analytic chain is inextensible and undamped (EA and hinge damping "
+        "0); an extensible tether runs on MuJoCo's chain");
+  }
+  L_ = p.l / n_;
+  m_seg_ = p.m_T / n_;
+  seg_.resize(static_cast<size_t>(n_));
+  node_.assign(static_cast<size_t>(n_) + 1, Vector3d::Zero());
+  node_v_ = node_;
+  force_ = node_;
+  acc_ = node_;
+  Dp_.resize(static_cast<size_t>(n_) + 1);
+  bp_.resize(static_cast<size_t>(n_) + 1);
+  r_B_.setZero();
+  f_B_.setZero();
+}
+
+void ChainDynamics::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  if (q.size() != size() || qd.size() != size()) {
+    throw std::invalid_argument("ChainDynamics::SetState: state of size " +
+                                std::to_string(q.size()) + ", the chain has " +
+                                std::to_string(size()));
+  }
+  r_B_ = q.head<3>();
+  node_[0].setZero();
+  node_v_[0] = spec_.fixed_balloon ? Vector3d::Zero() : Vector3d(qd.head<3>());
+  psi_dot_ = qd[PsiIndex()];
+  f_B_.setZero();
+  sail_moment_ = 0;
+  for (Vector3d& f : force_) f.setZero();
+  Matrix3d R_parent = Matrix3d::Identity();
+  Vector3d w_parent = Vector3d::Zero();  // the balloon translates only
+  for (int i = 0; i < n_; ++i) {
+    Segment& s = seg_[static_cast<size_t>(i)];
+    const double a = q[AlphaIndex(i)], b = q[BetaIndex(i)];
+    const double ad = qd[AlphaIndex(i)], bd = qd[BetaIndex(i)];
+    const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+    // R_rel = R_y(-alpha) R_x(-beta)
+    Matrix3d Ry, Rx;
+    Ry << ca, 0, -sa, 0, 1, 0, sa, 0, ca;
+    Rx << 1, 0, 0, 0, cb, sb, 0, -sb, cb;
+    const Matrix3d R_rel = Ry * Rx;
+    s.E = R_rel.transpose();
+    s.R = R_parent * R_rel;
+    s.cb = cb;
+    s.sb = sb;
+    // the hinges' angular velocity S q' and S' q' (chain_dynamics.h), segment coordinates
+    s.wJ = Vector3d(-bd, -cb * ad, -sb * ad);
+    s.cJ = Vector3d(0, ad * bd * sb, -ad * bd * cb);
+    s.w = s.E * w_parent + s.wJ;
+    // node i + 1 = node i + L R_i e_z, its velocity + R_i (w_i x L e_z)
+    const size_t k = static_cast<size_t>(i);
+    node_[k + 1] = node_[k] + L_ * s.R.col(2);
+    node_v_[k + 1] = node_v_[k] + s.R * s.w.cross(Vector3d(0, 0, L_));
+    R_parent = s.R;
+    w_parent = s.w;
+  }
+}
+
+Vec3 ChainDynamics::BalloonPosition() const { return ToVec3(r_B_); }
+Vec3 ChainDynamics::BalloonVelocity() const { return ToVec3(node_v_[0]); }
+
+Vec3 ChainDynamics::SegmentCentre(int i) const {
+  const size_t k = static_cast<size_t>(i);
+  return ToVec3(r_B_ + 0.5 * (node_[k] + node_[k + 1]));
+}
+
+Vec3 ChainDynamics::SegmentCentreVelocity(int i) const {
+  const size_t k = static_cast<size_t>(i);
+  return ToVec3(0.5 * (node_v_[k] + node_v_[k + 1]));
+}
+
+Vec3 ChainDynamics::SegmentAxis(int i) const {
+  return ToVec3(seg_[static_cast<size_t>(i)].R.col(2));
+}
+
+Vec3 ChainDynamics::SailPoint() const { return ToVec3(r_B_ + node_.back()); }
+Vec3 ChainDynamics::SailVelocity() const { return ToVec3(node_v_.back()); }
+
+std::vector<Vec3> ChainDynamics::NodePositions() const {
+  std::vector<Vec3> r;
+  r.reserve(node_.size());
+  for (const Vector3d& x : node_) r.push_back(ToVec3(r_B_ + x));
+  return r;
+}
+
+void ChainDynamics::AddBalloonForce(const Vec3& f) {
+  f_B_ += ToEigen(f);
+  force_.front() += ToEigen(f);
+}
+
+void ChainDynamics::AddSegmentForce(int i, const Vec3& f) {
+  // at the centre: half of its work at each end (chain_dynamics.h)
+  const size_t k = static_cast<size_t>(i);
+  force_[k] += 0.5 * ToEigen(f);
+  force_[k + 1] += 0.5 * ToEigen(f);
+}
+
+void ChainDynamics::AddSailForce(const Vec3& f) { force_.back() += ToEigen(f); }
+
+double ChainDynamics::Solve(Eigen::VectorXd* qdd) {
+  qdd->setZero(size());
+  const int n = n_;
+  const double m3 = m_seg_ / 3.0, m6 = m_seg_ / 6.0;
+  const bool fixed = spec_.fixed_balloon;
+  // the blocks of row i (chain_dynamics.h (C1)): L_i x_{i-1} + D_i x_i + U_i x_{i+1} = b_i
+  auto unit = [&](int k) -> Vector3d { return seg_[static_cast<size_t>(k)].R.col(2); };
+  auto D = [&](int i) {
+    Matrix4d d = Matrix4d::Zero();
+    if (i == 0 && fixed) {
+      d.topLeftCorner<3, 3>().setIdentity();  // a_0 = 0
+    } else {
+      double m = (i > 0 ? m3 : 0.0) + (i < n ? m3 : 0.0);
+      if (i == 0) m += p_.m_B + p_.m_added;
+      if (i == n) m += p_.m_S;
+      d.topLeftCorner<3, 3>() = m * Matrix3d::Identity();
+    }
+    if (i < n) {
+      const Vector3d u = unit(i);
+      if (!(i == 0 && fixed)) d.block<3, 1>(0, 3) = -u;
+      d.block<1, 3>(3, 0) = -u.transpose();
+    } else {
+      d(3, 3) = 1;  // no rod below the sail: T_N = 0
+    }
+    return d;
+  };
+  auto U = [&](int i) {  // i < n
+    Matrix4d u = Matrix4d::Zero();
+    if (!(i == 0 && fixed)) u.topLeftCorner<3, 3>() = m6 * Matrix3d::Identity();
+    u.block<1, 3>(3, 0) = unit(i).transpose();
+    return u;
+  };
+  auto Lower = [&](int i) {  // i > 0: node i's coupling to a_{i-1} and T_{i-1}
+    Matrix4d l = Matrix4d::Zero();
+    l.topLeftCorner<3, 3>() = m6 * Matrix3d::Identity();
+    l.block<3, 1>(0, 3) = unit(i - 1);
+    return l;
+  };
+  auto b = [&](int i) {
+    Vector4d v;
+    v.head<3>() = (i == 0 && fixed) ? Vector3d::Zero() : force_[static_cast<size_t>(i)];
+    if (i < n) {
+      const size_t k = static_cast<size_t>(i);
+      v[3] = -(node_v_[k + 1] - node_v_[k]).squaredNorm() / L_;
+    } else {
+      v[3] = 0;
+    }
+    return v;
+  };
+  // block Gaussian elimination down the chain, then back substitution
+  std::vector<Eigen::PartialPivLU<Matrix4d>> lu(static_cast<size_t>(n) + 1);
+  Dp_[0] = D(0);
+  bp_[0] = b(0);
+  lu[0].compute(Dp_[0]);
+  for (int i = 1; i <= n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    // W = L_i D'^-1_{i-1} (the inverse of the 4 x 4 block from its pivoted LU)
+    const Matrix4d W = Lower(i) * lu[k - 1].inverse();
+    Dp_[k] = D(i) - W * U(i - 1);
+    bp_[k] = b(i) - W * bp_[k - 1];
+    lu[k].compute(Dp_[k]);
+  }
+  std::vector<Vector4d> x(static_cast<size_t>(n) + 1);
+  x[static_cast<size_t>(n)] = lu[static_cast<size_t>(n)].solve(bp_[static_cast<size_t>(n)]);
+  for (int i = n - 1; i >= 0; --i) {
+    const size_t k = static_cast<size_t>(i);
+    x[k] = lu[k].solve(bp_[k] - U(i) * x[k + 1]);
+  }
+  for (size_t k = 0; k < x.size(); ++k) acc_[k] = x[k].head<3>();
+  if (!fixed) qdd->head<3>() = acc_[0];
+  // the hinges' accelerations from the rods' (chain_dynamics.h)
+  Vector3d wd_parent = Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    const Segment& s = seg_[k];
+    const Vector3d u = s.R.col(2), w = s.R * s.w;
+    const Vector3d g = (acc_[k + 1] - acc_[k]) / L_ - w.cross(w.cross(u));
+    const Vector3d req = s.R.transpose() * u.cross(g);  // w'_i across the rod, segment axes
+    const Vector3d base = s.E * wd_parent + s.cJ + s.w.cross(s.wJ);
+    const double bdd = base.x() - req.x();
+    const double add = (base.y() - req.y()) / s.cb;
+    (*qdd)[AlphaIndex(i)] = add;
+    (*qdd)[BetaIndex(i)] = bdd;
+    wd_parent = base + add * Vector3d(0, -s.cb, -s.sb) + bdd * Vector3d(-1, 0, 0);
+  }
+  (*qdd)[PsiIndex()] = sail_moment_ / p_.J_z;
+  // the tether's pull on the balloon: node 0's equation without the balloon's own part
+  // (balloon: (m_B + m') a_0 = F_B + f; rod 0's share: m/3 a_0 + m/6 a_1 = F_0 - F_B + T_0 u_0 - f)
+  const Vector3d f = (force_[0] - f_B_) + x[0][3] * unit(0) - m3 * acc_[0] - m6 * acc_[1];
+  return f.norm();
+}
+
+double ChainDynamics::KineticEnergy() const {
+  double t = 0.5 * (p_.m_B + p_.m_added) * node_v_[0].squaredNorm() +
+             0.5 * p_.m_S * node_v_.back().squaredNorm() + 0.5 * p_.J_z * psi_dot_ * psi_dot_;
+  for (int i = 0; i < n_; ++i) {
+    const Vector3d& a = node_v_[static_cast<size_t>(i)];
+    const Vector3d& b = node_v_[static_cast<size_t>(i) + 1];
+    t += m_seg_ / 6.0 * (a.squaredNorm() + a.dot(b) + b.squaredNorm());
+  }
+  return t;
+}
+
+}  // namespace stratosat
