@@ -88,8 +88,7 @@ void AnalyticChain::Accelerations(double t, const Eigen::VectorXd& q, const Eige
     if (loads_ & kChainTetherDrag) {
       const Vec3 v = dyn_.SegmentCentreVelocity(i), wind = air_->WindAt(t, r_i);
       const Vec3 rel = {v[0] - wind[0], v[1] - wind[1], v[2] - wind[2]};
-      const Vec3 fl =
-          TetherDragPerLength(p_, air_->DensityAt(t, r_i), rel, dyn_.SegmentAxis(i));
+      const Vec3 fl = TetherDragPerLength(p_, air_->DensityAt(t, r_i), rel, dyn_.SegmentAxis(i));
       const double len = L;  // inextensible
       for (int c = 0; c < 3; ++c) {
         f[c] += len * fl[c];

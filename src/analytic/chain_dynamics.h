@@ -91,11 +91,11 @@ class ChainDynamics {
 
  private:
   struct Segment {
-    Eigen::Matrix3d R;   // segment to paper frame
-    Eigen::Matrix3d E;   // parent to segment coordinates, R_rel^T
-    Eigen::Vector3d w;   // angular velocity, segment coordinates
-    Eigen::Vector3d wJ;  // the hinges' part S q', segment coordinates
-    Eigen::Vector3d cJ;  // S' q', segment coordinates
+    Eigen::Matrix3d R;      // segment to paper frame
+    Eigen::Matrix3d E;      // parent to segment coordinates, R_rel^T
+    Eigen::Vector3d w;      // angular velocity, segment coordinates
+    Eigen::Vector3d wJ;     // the hinges' part S q', segment coordinates
+    Eigen::Vector3d cJ;     // S' q', segment coordinates
     double cb = 1, sb = 0;  // cos beta_i, sin beta_i
   };
   Params p_;

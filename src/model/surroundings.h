@@ -63,7 +63,9 @@ class Air {
   virtual Vec3 WindAt(double t, const Vec3& r_P) const = 0;
   // gravity [m/s^2] at a point r_P of the tether at time t: the g_T that AtBodies gives for a
   // tether midpoint there (the default asks AtBodies so; an environment may answer it alone)
-  virtual double GravityAt(double t, const Vec3& r_P) const { return AtBodies(t, r_P, r_P, r_P).g_T; }
+  virtual double GravityAt(double t, const Vec3& r_P) const {
+    return AtBodies(t, r_P, r_P, r_P).g_T;
+  }
   // altitudes [m], strictly ascending, where the density or the wind is not smooth in altitude:
   // the tether's drag quadrature starts a new piece at each (a reference: no copy per stage)
   virtual const std::vector<double>& Kinks() const = 0;

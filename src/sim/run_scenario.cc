@@ -159,7 +159,7 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
   std::string shape = "t_s,node,x_m,y_m,z_m\n";
   const long shape_every = std::max(1L, std::lround(kShapeInterval / sc.dt));
   const auto add_shape = [&](double t) {
-    const std::vector<Vec3> nodes = run.chain()->NodePositions();
+    const std::vector<Vec3> nodes = run.ChainNodes();
     char line[160];
     for (size_t i = 0; i < nodes.size(); ++i) {
       std::snprintf(line, sizeof line, "%.10g,%zu,%.17g,%.17g,%.17g\n", t, i, nodes[i][0],
@@ -185,7 +185,7 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
         break;
       }
       const long k = run.steps_taken();
-      if (run.chain() && k % shape_every == 0) add_shape(run.time());
+      if (run.segmented() && k % shape_every == 0) add_shape(run.time());
       const Sample s = run.Step();
       metrics.Add(s);
       observe(s);
@@ -204,7 +204,7 @@ RunResult RunScenario(const Scenario& sc, const std::string& engine, const RunOu
       metrics.AddFinal(s);
       observe(s);
       write_row(s);
-      if (run.chain()) {
+      if (run.segmented()) {
         if (run.steps_taken() % shape_every != 0) add_shape(run.time());
         AtomicFile shape_file(folder.Path(kShapeCsv), WriteThrough::kRefuse);
         shape_file.Write(shape);

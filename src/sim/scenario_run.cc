@@ -50,10 +50,11 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
     throw InputError("command line", "--engine", "unknown engine \"" + engine_ + "\"",
                      "mujoco, analytic");
   }
-  if (sc_.tether_model.segmented && engine_ != "mujoco") {
-    throw InputError("command line", "--engine",
-                     "engine \"" + engine_ + "\" cannot fly the segmented tether of " + sc_.path,
-                     "mujoco (the analytic model is the rigid rod's)");
+  if (sc_.tether_model.segmented && engine_ == "analytic" && sc_.tether_model.EA > 0) {
+    throw InputError(
+        sc_.path, "tether.EA",
+        "engine \"analytic\" flies an inextensible chain (analytic/chain_dynamics.h)",
+        "no EA with engine \"analytic\", or engine \"mujoco\" for a stretching tether");
   }
   if (engine_ == "analytic" && sc_.integrator != "RK4") {
     throw InputError(sc_.path, "simulation.integrator",
@@ -102,6 +103,14 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
                                              : (kChainAllLoads & ~kChainTetherDrag));
     chain_->SetStraightState(sc_.initial);
     chain_->SetPolicy(&recorder_, 1);
+  } else if (sc_.tether_model.segmented) {
+    // the segmented tether's analytic engine (analytic/analytic_chain.h): O(N)
+    ChainSpec spec;
+    spec.segments = sc_.tether_model.segments;
+    achain_ = std::make_unique<AnalyticChain>(sc_.params, spec, sc_.dt, air_);
+    achain_->SetLoads(sc_.tether_drag.enabled ? kChainAllLoads
+                                              : (kChainAllLoads & ~kChainTetherDrag));
+    achain_->SetStraightState(sc_.initial);
   } else if (engine_ == "mujoco") {
     sim_ = std::make_unique<EngineSim>(sc_.params, sc_.dt, sc_.mjcf_path);
     sim_->SetIntegrator(sc_.integrator == "RK4" ? mjINT_RK4 : mjINT_EULER);
@@ -124,8 +133,15 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
 
 double ScenarioRun::time() const { return static_cast<double>(step_) * sc_.dt; }
 
+std::vector<Vec3> ScenarioRun::ChainNodes() {
+  if (chain_) return chain_->NodePositions();
+  if (achain_) return achain_->NodePositions();
+  return {};
+}
+
 State ScenarioRun::state() const {
   if (chain_) return chain_->Observe();
+  if (achain_) return ChordObservation(achain_->Kinematics());
   return sim_ ? sim_->GetState() : analytic_state_;
 }
 
@@ -150,13 +166,16 @@ Sample ScenarioRun::StateSample(double t, const State& s, double delta) const {
 
 Sample ScenarioRun::Fill(double t, const State& s, double delta) const {
   Sample out = StateSample(t, s, delta);
-  if (chain_) {
+  if (chain_ || achain_) {
     // the segmented tether: its own loads at its own kinematics (the chord state is not the
     // rigid model's: the sail's velocity is not v_B + l e')
     // at the step's start (Step: the first stage's report) or at the current state
-    const ChainReport r = chain_->StepStartReport().t == t && chain_->time() != t
-                              ? chain_->StepStartReport()
-                              : chain_->Report();
+    const ChainReport r = chain_ ? (chain_->StepStartReport().t == t && chain_->time() != t
+                                        ? chain_->StepStartReport()
+                                        : chain_->Report())
+                                 : (achain_->StepStartReport().t == t && achain_->time() != t
+                                        ? achain_->StepStartReport()
+                                        : achain_->Report());
     out.air = r.air;
     out.aero = r.aero;
     const Vec3& F = r.tether_drag;
@@ -212,6 +231,7 @@ void ScenarioRun::OutsideEnvironment(const OutsideEnvironmentError& e, double t,
 
 double ScenarioRun::AppliedDelta() const {
   if (chain_) return chain_->Delta();
+  if (achain_) return achain_->Delta();
   if (!sim_) return recorder_.last;
   // the engine's clamp of ctrl to the actuator's range (RudderDeflection), of the command itself:
   // after a bad number MuJoCo's reset has zeroed ctrl
@@ -228,6 +248,9 @@ Sample ScenarioRun::Step() {
     if (chain_) {
       chain_->Step();  // the policy runs at the step's first stage
       delta = chain_->Delta();
+    } else if (achain_) {
+      achain_->Step(recorder_.Update(t, s));
+      delta = achain_->Delta();
     } else if (sim_) {
       sim_->Step();  // the policy runs inside mjcb_control at the step's first stage
       delta = sim_->Delta();

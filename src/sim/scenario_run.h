@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analytic/analytic_chain.h"
 #include "analytic/analytic_plant.h"
 #include "analytic/lagrange_model.h"
 #include "control/controller_error.h"
@@ -57,7 +58,11 @@ class ScenarioRun {
   const Scenario& scenario() const { return sc_; }
   const std::string& engine_name() const { return engine_; }
   EngineSim* engine() { return sim_.get(); }  // null for the analytic model
-  ChainSim* chain() { return chain_.get(); }  // the segmented tether's engine (else null)
+  ChainSim* chain() { return chain_.get(); }  // the segmented tether's MuJoCo engine (else null)
+  AnalyticChain* analytic_chain() { return achain_.get(); }  // its analytic engine (else null)
+  bool segmented() const { return chain_ || achain_; }
+  // a segmented tether's nodes at the current state, r_B .. O_S (paper frame) [m]
+  std::vector<Vec3> ChainNodes();
   const HierarchicalController* controller() const { return ctrl_; }
   // the truth the run flies in, and the analytic plant in it (the analytic engine; the samples'
   // loads for both engines)
@@ -119,7 +124,8 @@ class ScenarioRun {
   HierarchicalController* ctrl_ = nullptr;  // policy_ when closed loop
   Recorder recorder_;                       // wraps policy_
   std::unique_ptr<EngineSim> sim_;
-  std::unique_ptr<ChainSim> chain_;  // instead of sim_ when tether.model = "segments"
+  std::unique_ptr<ChainSim> chain_;        // instead of sim_ when tether.model = "segments"
+  std::unique_ptr<AnalyticChain> achain_;  // instead of chain_ with engine "analytic"
   AnalyticPlant plant_;  // the analytic engine, and the kinematics and loads of the samples
   State analytic_state_;
   long step_ = 0, n_steps_ = 0;

@@ -117,8 +117,8 @@ Compared CompareWithMujoco(const ChainSpec& spec) {
     for (int k = 0; k < 3; ++k) {
       for (int r = 0; r < 3; ++r) A(r, k) = d->xaxis[3 * js[k] + r];
     }
-    const Eigen::Vector3d target = Eigen::Vector3d(0, 0, -qd[c.PsiIndex()]) -
-                                   Eigen::Vector3d(vel[0], vel[1], vel[2]);
+    const Eigen::Vector3d target =
+        Eigen::Vector3d(0, 0, -qd[c.PsiIndex()]) - Eigen::Vector3d(vel[0], vel[1], vel[2]);
     const Eigen::Vector3d rates = A.partialPivLu().solve(target);
     for (int k = 0; k < 3; ++k) d->qvel[m->jnt_dofadr[js[k]]] = rates[k];
   }
