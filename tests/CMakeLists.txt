@@ -94,6 +94,7 @@ target_include_directories(fuzz_regression_test PRIVATE ${STRATOSAT_SOURCE_DIR}/
 stratosat_test(mission/mission_metrics_test stratosat_mission)
 stratosat_test(mission/track_output_test stratosat_mission)
 stratosat_test(sim/scenario_run_test ONE_PROCESS stratosat_sim)
+stratosat_test(sim/segmented_engines_test stratosat_sim)
 stratosat_test(sim/varying_world_test stratosat_sim)
 stratosat_test(sim/run_metrics_test stratosat_sim)
 stratosat_test(sim/interrupt_test stratosat_sim)

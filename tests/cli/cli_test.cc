@@ -525,13 +525,13 @@ const std::vector<CliCase>& Cases() {
        [](const fs::path&) {
          return Invocation{{"export-mjcf", "--out", ""}, {"--out: is empty"}};
        }},
-      {"run_segments_analytic",
+      {"run_segments_extensible_analytic",
        [](const fs::path& d) {
          const std::string sc =
-             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\n");
+             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\nEA = 7.85e4\n");
          return Invocation{
              {"run", sc, "--engine", "analytic", "--out", (d / "o").string(), "--no-progress"},
-             {"--engine: engine \"analytic\" cannot fly the segmented tether", "mujoco"}};
+             {"tether.EA: engine \"analytic\" flies an inextensible chain", "engine \"mujoco\""}};
        }},
       {"render_segments",
        [](const fs::path& d) {
