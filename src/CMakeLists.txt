@@ -98,6 +98,9 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(stratosat_render render/offscreen_context.cc render/frame_renderer.cc
                              render/frame_queue.cc render/text_painter.cc
                              render/video_encoder.cc render/render_run.cc)
+# a segmented tether in the video: its bow, the shape panel, the display model (tinyxml2)
+target_sources(stratosat_render PRIVATE render/tether_bow.cc render/bow_panel.cc
+                                        render/chain_display.cc)
 target_include_directories(stratosat_render PRIVATE ${OSMESA_INCLUDE_DIR})
 # libOSMesa is loaded with dlopen at the first render (render/offscreen_context.cc), not linked:
 # with it (and LLVM) linked every start of the program took ~0.1 s more
@@ -106,7 +109,7 @@ target_compile_definitions(stratosat_render PRIVATE
                            STRATOSAT_OSMESA_LIBRARY="${OSMESA_LIBRARY_REAL}")
 find_package(Threads REQUIRED)
 target_link_libraries(stratosat_render PUBLIC stratosat_mujoco PRIVATE ${CMAKE_DL_LIBS}
-                                              Threads::Threads)
+                                              Threads::Threads tinyxml2::tinyxml2)
 
 # campaigns (Monte Carlo, sweeps): threads, and MPI ranks when OpenMPI is installed
 add_library(stratosat_campaign campaign/campaign_file.cc campaign/member_sampling.cc

@@ -24,6 +24,7 @@
 #include "model/params.h"
 #include "mujoco/chain_mjcf.h"
 #include "mujoco/mjcf_builder.h"
+#include "render/chain_display.h"
 #include "render/render_run.h"
 #include "render/video_encoder.h"
 #include "sim/interrupt.h"
@@ -333,25 +334,19 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     throw InputError(ro.out, "", "is not named as an MP4 video",
                      "a file name ending in .mp4, e.g. out/video.mp4");
   }
-  if (sc.tether_model.segmented) {
-    // the renderer draws the rigid engine's bodies (render/frame_renderer.h)
-    throw InputError(sc.path, "tether.model",
-                     "the video draws the rigid tether only, not a segmented one (yet)",
-                     "tether.model = \"rigid\" for `stratosat render`; `stratosat run` writes "
-                     "tether_shape.csv and tools/plot_tether_shape.py draws it");
-  }
   NoteRemoved(RemoveStaleTemps(ro.out));
   ScenarioRun run(sc, "mujoco");
   for (const std::string& w : run.step_warnings()) std::cerr << "warning: " << w << "\n";
   const Trajectory& traj = sc.trajectory;
   const bool closed = !sc.open_loop;
-  auto advance = [&](EngineSim&, double t) {
+  auto step_to = [&](double t) {
     while (!run.done() && run.time() < t - 0.5 * sc.dt) {
       StopIfInterrupted();
       run.Step();
     }
     StopIfInterrupted();
   };
+  auto advance = [&](EngineSim&, double t) { step_to(t); };
   auto overlay = [&](EngineSim& sim) {
     const State s = sim.GetState();
     Overlay ov;
@@ -362,8 +357,21 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     ov.psi = s.q[kPsi];
     return ov;
   };
+  // a segmented tether: the chain's state drawn in its display model (render/chain_display.h)
+  ModelPtr chain_display;
+  RenderSource chain_source;
+  if (ChainSim* chain = run.chain()) {
+    chain_display = ChainDisplayModel(sc.params, chain->spec(), chain->model());
+    std::function<double(double)> y_d;
+    if (closed) y_d = [&traj](double t) { return traj.Eval(t)[0]; };
+    chain_source = ChainRenderSource(*chain, chain_display.get(), step_to, y_d);
+    ro.style.wind_balloon = sc.params.V35;
+    ro.style.wind_sail = sc.params.V20;
+  }
   try {
-    const RenderStats st = RenderRun(*run.engine(), advance, overlay, sc.duration, ro);
+    const RenderStats st = chain_source.model
+                               ? RenderRun(chain_source, sc.duration, ro)
+                               : RenderRun(*run.engine(), advance, overlay, sc.duration, ro);
     std::cerr << "wrote " << ro.out << " (" << st.frames << " frames at " << ro.width << "x"
               << ro.height << ", " << st.wall_s << " s: simulate " << st.simulate_s << " s, render "
               << st.render_s << " s, waiting for the encoder " << st.encode_s

@@ -11,7 +11,9 @@
 #include <string>
 
 #include "model/frames.h"
+#include "mujoco/chain_mjcf.h"
 #include "mujoco/mjcf_builder.h"
+#include "render/bow_panel.h"
 
 namespace stratosat {
 
@@ -23,6 +25,7 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr float kBalloonRgba[4] = {1.0f, 0.82f, 0.2f, 1.0f};
 constexpr float kSailRgba[4] = {1.0f, 0.4f, 0.1f, 1.0f};
 constexpr float kTetherRgba[4] = {0.95f, 0.95f, 0.95f, 1.0f};
+constexpr float kChordRgba[4] = {0.6f, 0.6f, 0.6f, 1.0f};  // a segmented tether's chord, dashed
 constexpr float kPlumbRgba[4] = {0.8f, 0.8f, 0.8f, 0.5f};
 constexpr float kTrackRgba[4] = {1.0f, 0.92f, 0.2f, 1.0f};
 constexpr float kOrbitRgba[4] = {0.2f, 1.0f, 0.45f, 1.0f};
@@ -50,16 +53,8 @@ constexpr double kCloseNear = 0.1, kCloseFar = 2000;
 // in the true-scale insets the tether is drawn with this radius instead of the MJCF's exaggerated
 // display radius [m]
 constexpr double kSailViewTetherRadius = 0.03;
-
-// the model's tether geom drawn at (nearly) true thickness in a true-scale inset
-void ThinTether(mjvScene& scn, int geom_tether) {
-  for (int i = 0; i < scn.ngeom; ++i) {
-    mjvGeom& g = scn.geoms[i];
-    if (g.objtype == mjOBJ_GEOM && g.objid == geom_tether && g.type == mjGEOM_CAPSULE) {
-      g.size[0] = g.size[1] = static_cast<float>(kSailViewTetherRadius);
-    }
-  }
-}
+// mjr_overlay's padding (render_gl2.c, draw_overlay's PAD; text_painter.cc) [pixels]
+constexpr int kOverlayPad = 5;
 // map inset and overview ground grid spacing [m]
 constexpr double kMapGrid = 500, kGroundGrid = 10e3;
 // the overview's sky backdrop: a wall this far beyond the lookat point, inside the far clip [m]
@@ -126,8 +121,16 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
     mj_deleteModel(m_);
     throw;
   }
-  geom_tether_ = mj_name2id(m_, mjOBJ_GEOM, mjcf_names::kTether);  // optional
-  geom_ground_ = mj_name2id(m_, mjOBJ_GEOM, "ground");             // optional
+  // the tether's geoms (optional): the rigid rod, or a chain's segments
+  tether_geom_.assign(static_cast<size_t>(m_->ngeom), 0);
+  const int geom_tether = mj_name2id(m_, mjOBJ_GEOM, mjcf_names::kTether);
+  if (geom_tether >= 0) tether_geom_[static_cast<size_t>(geom_tether)] = 1;
+  for (int i = 0; i < m_->ngeom; ++i) {
+    const int g = mj_name2id(m_, mjOBJ_GEOM, ChainSegmentName(i).c_str());
+    if (g < 0) break;
+    tether_geom_[static_cast<size_t>(g)] = 1;
+  }
+  geom_ground_ = mj_name2id(m_, mjOBJ_GEOM, "ground");  // optional
   if (geom_ground_ >= 0 && m_->geom_type[geom_ground_] == mjGEOM_PLANE) {
     // the texture repeats every 2 size / texrepeat along x (MuJoCo's 2D plane mapping); moving the
     // plane by whole periods keeps its pattern fixed on the ground
@@ -211,6 +214,45 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, const Fram
   rects_[kSail] = {width - iw - margin, margin, iw, ih};
   rects_[kMap] = {margin, margin, iw, ih};
   for (mjvCamera& c : cam_) mjv_defaultCamera(&c);
+
+  // the shape panel of a segmented tether: right, between the two close-ups, as wide as they are.
+  // Inside: a title line (draw_overlay's box: PAD + a row of text, PAD from the top), the plot with
+  // the altitudes at its left corners and the legend at its top right, and a row for the scale
+  const int border = std::max(1, static_cast<int>(std::lround(2 * scale_)));
+  const int ch = con_.charHeight;
+  const mjrRect& up = rects_[kBalloon];
+  const mjrRect& down = rects_[kSail];
+  const int bottom = down.bottom + down.height + 2 * border + margin;
+  const mjrRect panel = {down.left, bottom, down.width, up.bottom - 2 * border - margin - bottom};
+  const int title_rows = 3 * kOverlayPad + 1 + ch;
+  const int label_rows = 2 * kOverlayPad + ch;
+  const mjrRect plot = {panel.left + kOverlayPad, panel.bottom + label_rows,
+                        panel.width - 2 * kOverlayPad, panel.height - title_rows - label_rows};
+  // the legend: a swatch, "east", a swatch, "north"; the widest labels: "35.0 km", "-1000" ...
+  const int swatch = ch;
+  const int legend =
+      2 * (swatch + kOverlayPad) + TextWidth("east") + kOverlayPad + TextWidth("north");
+  const int need = std::max(TextWidth("35.0 km") + 2 * kOverlayPad + legend,
+                            TextWidth("-1000") + TextWidth("+1000 m") + 2 * ch);
+  if (plot.height >= 3 * ch && plot.width >= need) {
+    panel_ = panel;
+    plot_ = plot;
+    legend_x_[0] = plot.left + plot.width - legend;
+    legend_x_[1] = legend_x_[0] + swatch + kOverlayPad + TextWidth("east") + kOverlayPad;
+    title_ = "tether offset from the chord, true scale";
+    if (TextWidth(title_.c_str()) + 2 * kOverlayPad + 8 > panel.width) {
+      title_ = "tether shape, true scale";
+    }
+  }
+}
+
+int FrameRenderer::TextWidth(const char* text) const {
+  int w = 0;
+  for (const char* c = text; *c; ++c) {
+    const unsigned char u = static_cast<unsigned char>(*c);
+    if (u >= 32 && u < 127) w += con_.charWidth[u];
+  }
+  return w;
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -246,6 +288,7 @@ void FrameRenderer::Submit(const mjData* d, const Overlay& o) {
   if (submitted_) throw std::logic_error("FrameRenderer: Submit twice without Finish");
   UpdateKinematics(d);
   AppendTrack(o);
+  bow_ = o.tether_P.size() >= 3 ? ComputeTetherBow(o.tether_P) : TetherBow();
 
   // main view, then the insets with a thin frame around each: four strips (the inset's own clear
   // covers the inside, so one filled rectangle would give the same pixels at ~20 times the fill)
@@ -264,6 +307,9 @@ void FrameRenderer::Submit(const mjData* d, const Overlay& o) {
     RenderView(v, o);
   }
 
+  if (bow_.valid()) SubmitBowPanel();
+  plotted_ = bow_.valid() && panel_.width > 0;
+
   // text overlay
   char values[512];
   const double e = o.y - o.y_d;
@@ -277,8 +323,16 @@ void FrameRenderer::Submit(const mjData* d, const Overlay& o) {
                 num(o.t, "%.0f").c_str(), num(o.y, "%.1f").c_str(), num(o.y_d, "%.1f").c_str(),
                 num(e, "%+.2f").c_str(), num(o.delta * kRadToDeg, "%+.3f").c_str(),
                 num(o.psi * kRadToDeg, "%+.2f").c_str());
-  Text(mjGRID_TOPLEFT, rects_[kOverview],
-       "time t\nballoon y (south)\ndesired y_d\nerror y - y_d\nrudder delta\nsail yaw psi", values);
+  std::string names =
+      "time t\nballoon y (south)\ndesired y_d\nerror y - y_d\nrudder delta\nsail yaw psi";
+  if (bow_.valid()) {
+    names += "\ntether bow (max)\nchord shortening\ntop tension";
+    char more[256];
+    std::snprintf(more, sizeof more, "\n%s m\n%s m\n%s N", num(bow_.max_offset, "%.1f").c_str(),
+                  num(bow_.shortening, "%.2f").c_str(), num(o.top_tension, "%.0f").c_str());
+    std::strncat(values, more, sizeof values - std::strlen(values) - 1);
+  }
+  Text(mjGRID_TOPLEFT, rects_[kOverview], names, values);
 
   if (!style_.title.empty()) {
     Text(mjGRID_TOPRIGHT, {0, 0, rects_[kBalloon].left - border - 4, height_}, style_.title);
@@ -322,6 +376,10 @@ void FrameRenderer::Finish(std::vector<unsigned char>& rgba) {
       for (int c = 0; c < 3; ++c) rgba[4 * i + c] = rgb[3 * i + c];
       rgba[4 * i + 3] = 255;
     }
+    if (plotted_) {
+      PaintBowPanel(rgba, width_, height_, plot_, bow_, plot_scale_, LineThickness());
+      if (text_) PaintBowLegend(rgba);
+    }
     PaintText(rgba);
     return;
   }
@@ -329,6 +387,10 @@ void FrameRenderer::Finish(std::vector<unsigned char>& rgba) {
   // OpenGL's row order (bottom up); the offscreen buffer is bound for reading (mjr_setBuffer)
   gl_read_pixels_(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   if (!sky_.empty()) PasteSky(rgba);
+  if (plotted_) {
+    PaintBowPanel(rgba, width_, height_, plot_, bow_, plot_scale_, LineThickness());
+    if (text_) PaintBowLegend(rgba);
+  }
   PaintText(rgba);
 }
 
@@ -342,8 +404,8 @@ void FrameRenderer::PaintText(std::vector<unsigned char>& rgba) {
     insets[i] = {r.left - border, r.bottom - border, r.width + 2 * border, r.height + 2 * border};
   }
   for (const PendingLabel& l : pending_labels_) {
-    text_->PaintLabel(rgba, width_, height_, l.x, l.y, l.text,
-                      l.view == kOverview ? insets : nullptr, l.view == kOverview ? 3 : 0);
+    text_->PaintLabel(rgba, width_, height_, l.x, l.y, l.text, l.skip_insets ? insets : nullptr,
+                      l.skip_insets ? 3 : 0);
   }
   pending_labels_.clear();
   // the overlays in the order they were drawn; none of them overlaps what was drawn after it
@@ -434,7 +496,7 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
       AddOverviewDecor(o);
       break;
     case kBalloon:
-      ThinTether(scn_, geom_tether_);
+      ThinTether();
       break;
     case kSail:
       AddSailDecor(o);
@@ -457,12 +519,16 @@ void FrameRenderer::RenderView(View v, const Overlay& o) {
   if (title[0]) Text(v == kSail ? mjGRID_BOTTOMLEFT : mjGRID_TOPLEFT, rects_[v], title);
 }
 
-void FrameRenderer::AddOverviewDecor(const Overlay&) {
+void FrameRenderer::AddOverviewDecor(const Overlay& o) {
   const mjtNum* pb = d_->xpos + 3 * body_balloon_;
   const mjtNum* ps = d_->xpos + 3 * body_sail_;
   const double D = cam_[kOverview].distance;
   if (!style_.textures) AddSkyAndGrid();
-  AddLine(pb, ps, kTetherRgba);
+  if (bow_.valid()) {
+    AddCurvedTether(o);
+  } else {
+    AddLine(pb, ps, kTetherRgba);
+  }
   // dashed plumb line from the balloon to its ground point
   constexpr int kDashes = 25;
   for (int i = 0; i < kDashes; ++i) {
@@ -602,9 +668,104 @@ void FrameRenderer::PasteSky(std::vector<unsigned char>& rgba) const {
   }
 }
 
+void FrameRenderer::ThinTether() {
+  for (int i = 0; i < scn_.ngeom; ++i) {
+    mjvGeom& g = scn_.geoms[i];
+    if (g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < m_->ngeom &&
+        tether_geom_[static_cast<size_t>(g.objid)] && g.type == mjGEOM_CAPSULE) {
+      g.size[0] = g.size[1] = static_cast<float>(kSailViewTetherRadius);
+    }
+  }
+}
+
+void FrameRenderer::AddCurvedTether(const Overlay& o) {
+  // world (shifted) coordinates of a paper-frame point
+  auto world = [&](const Vec3& p_P, double out[3]) {
+    const Vec3 w = PaperToWorld(p_P);
+    out[0] = WorldX(w[0]);
+    out[1] = w[1];
+    out[2] = w[2];
+  };
+  // the chord from the balloon to the sail, dashed: what the controller observes
+  double a[3], b[3];
+  world(o.tether_P.front(), a);
+  world(o.tether_P.back(), b);
+  constexpr int kDashes = 30;
+  for (int i = 0; i < kDashes; ++i) {
+    const double f0 = (i + 0.0) / kDashes, f1 = (i + 0.5) / kDashes;
+    double p0[3], p1[3];
+    for (int k = 0; k < 3; ++k) {
+      p0[k] = a[k] + f0 * (b[k] - a[k]);
+      p1[k] = a[k] + f1 * (b[k] - a[k]);
+    }
+    AddLine(p0, p1, kChordRgba);
+  }
+  // the tether through its nodes, its bow exaggerated, labelled at the middle node
+  const std::vector<Vec3> drawn = ExaggerateBow(o.tether_P, style_.tether_bow_gain);
+  for (size_t i = 1; i < drawn.size(); ++i) {
+    world(drawn[i - 1], a);
+    world(drawn[i], b);
+    AddLine(a, b, kTetherRgba);
+  }
+  world(drawn[drawn.size() / 2], a);
+  char label[64];
+  std::snprintf(label, sizeof label, "  tether, bow drawn %gx", style_.tether_bow_gain);
+  AddLabel(a, label);
+}
+
+int FrameRenderer::LineThickness() const {
+  return std::max(1, static_cast<int>(std::lround(2 * scale_)));
+}
+
+void FrameRenderer::SubmitBowPanel() {
+  if (panel_.width <= 0) return;
+  plot_scale_ = BowPanelScale(bow_.max_offset);
+  const int border = std::max(1, static_cast<int>(std::lround(2 * scale_)));
+  mjr_rectangle({panel_.left - border, panel_.bottom - border, panel_.width + 2 * border,
+                 panel_.height + 2 * border},
+                0.85f, 0.85f, 0.85f, 1.0f);
+  mjr_rectangle(panel_, 0.0f, 0.0f, 0.0f, 1.0f);
+  Text(mjGRID_TOPLEFT, panel_, title_);
+  if (!text_) return;  // gl_text: no axis labels (header comment)
+  const int ch = con_.charHeight;
+  auto label = [&](int x, int y, const char* t) { pending_labels_.push_back({false, x, y, t}); };
+  char text[64];
+  const int top = plot_.bottom + plot_.height;
+  std::snprintf(text, sizeof text, "%.1f km", bow_.altitude.front() / 1000);
+  label(plot_.left + 2, top - ch - 2, text);
+  std::snprintf(text, sizeof text, "%.1f km", bow_.altitude.back() / 1000);
+  label(plot_.left + 2, plot_.bottom + 2, text);
+  label(legend_x_[0] + ch + kOverlayPad, top - ch - 2, "east");
+  label(legend_x_[1] + ch + kOverlayPad, top - ch - 2, "north");
+  // the scale under the plot's edges and its centre, the chord
+  const int row = panel_.bottom + kOverlayPad;
+  std::snprintf(text, sizeof text, "-%g", plot_scale_);
+  label(plot_.left, row, text);
+  label(plot_.left + plot_.width / 2 - TextWidth("0") / 2, row, "0");
+  std::snprintf(text, sizeof text, "+%g m", plot_scale_);
+  label(plot_.left + plot_.width - TextWidth(text), row, text);
+}
+
+void FrameRenderer::PaintBowLegend(std::vector<unsigned char>& rgba) const {
+  const int ch = con_.charHeight;
+  const int y = plot_.bottom + plot_.height - 2 - ch / 2;
+  const unsigned char* colours[2] = {kBowEastRgb, kBowNorthRgb};
+  for (int k = 0; k < 2; ++k) {
+    PaintPanelLine(rgba, width_, height_, panel_, legend_x_[k], y, legend_x_[k] + ch - 2, y,
+                   LineThickness(), colours[k]);
+  }
+}
+
+bool FrameRenderer::BowPlot(mjrRect* plot, double* scale) const {
+  if (!plotted_) return false;
+  *plot = plot_;
+  *scale = plot_scale_;
+  return true;
+}
+
 void FrameRenderer::AddSailDecor(const Overlay& o) {
   // model geoms: the fixed rudder becomes a ghost, the tether is drawn thin
-  ThinTether(scn_, geom_tether_);
+  ThinTether();
   for (int i = 0; i < scn_.ngeom; ++i) {
     mjvGeom& g = scn_.geoms[i];
     if (g.objtype == mjOBJ_GEOM && g.objid == geom_rudder_) {
@@ -864,7 +1025,7 @@ void FrameRenderer::PlaceLabels(View v) {
     // the position computed in double instead of the GL's float can still differ by ~1e-4 pixels,
     // so a label may sit one pixel off where its position is that close to a whole pixel
     constexpr double kEps = 1e-4;
-    pending_labels_.push_back({v, static_cast<int>(std::floor(wx + kEps)),
+    pending_labels_.push_back({v == kOverview, static_cast<int>(std::floor(wx + kEps)),
                                static_cast<int>(std::floor(wy + kEps)), l.text});
   }
   labels_.clear();

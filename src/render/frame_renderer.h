@@ -16,6 +16,18 @@
 //             desired orbit (green: the ground line world y = -y_d, frames.h, drawn ahead of the
 //             balloon and as its history), 500 m grid lines, balloon and sail ground points
 //   text      top-left: t, y, y_d, y - y_d, delta, psi; optional title at the top
+// A segmented tether (Overlay::tether_P with its nodes) changes the overview and adds a panel:
+//   overview  the tether as a polyline through its nodes with the bow from the chord exaggerated by
+//             FrameStyle::tether_bow_gain (tether_bow.h: the horizontal offset at each node's
+//             altitude, times the gain; balloon and sail stay in place), labelled with the gain;
+//             the chord itself (what the controller observes) dashed grey; MuJoCo's own segment
+//             geoms show the true-scale shape, about a pixel wide
+//   shape     right, between the close-ups: the true-scale offsets of the nodes from the chord,
+//             east and north, against altitude (bow_panel.h), with the scale in metres; left out
+//             when the frame is too small for it (640x360 has it, 480x270 not). With gl_text its axis
+//             labels are not drawn
+//   text      three more lines: the largest bow, the chord's shortening (tether length along the
+//             nodes minus the chord) and the top tension
 // Each view has its own clip planes (overview 10 m .. 200 km, close-ups 0.1 m .. 2 km). Speed: by
 // default nothing is textured (Mesa's software rasterizer switches shader variants whenever
 // texturing changes, which about doubles a frame's cost): the overview's sky is a haze-blue wall
@@ -51,7 +63,9 @@
 #include <utility>
 #include <vector>
 
+#include "model/frames.h"
 #include "render/offscreen_context.h"
+#include "render/tether_bow.h"
 #include "render/text_painter.h"
 
 namespace stratosat {
@@ -63,10 +77,16 @@ struct Overlay {
   double y_d = std::numeric_limits<double>::quiet_NaN();  // desired y [m]; NaN: none
   double delta = 0;                                       // rudder deflection [rad]
   double psi = 0;                                         // sail yaw [rad]
+  // a segmented tether's nodes from the balloon to the sail, paper frame [m] (its N + 1 nodes,
+  // ChainSim::NodePositions(); in the same state as the data drawn). Fewer than three: the rigid
+  // rod, drawn straight from the balloon to the sail, and none of the segmented tether's decor
+  std::vector<Vec3> tether_P;
+  double top_tension = std::numeric_limits<double>::quiet_NaN();  // [N], with tether_P; NaN: "--"
 };
 
 struct FrameStyle {
   double rudder_gain = 5.0;          // drawn rudder angle / true delta [-] (1: true angle)
+  double tether_bow_gain = 10.0;     // a segmented tether's drawn bow / true bow [-] (tether_bow.h)
   double overview_distance = 28000;  // overview camera distance from the tether midpoint [m]
   double overview_azimuth = 60;      // [deg], MuJoCo free camera (90: looking north)
   double overview_elevation = -12;   // [deg]
@@ -121,6 +141,10 @@ class FrameRenderer {
   // Render(); false if it was behind that view's camera or outside its rectangle
   bool Project(View v, const double p_W[3], double* col, double* row) const;
 
+  // the shape panel's plot rectangle (OpenGL window coordinates, bow_panel.h) and scale [m] in the
+  // last Render(); false when it had no panel (a rigid tether, or the frame too small)
+  bool BowPlot(mjrRect* plot, double* scale) const;
+
   int width() const { return width_; }
   int height() const { return height_; }
 
@@ -139,6 +163,12 @@ class FrameRenderer {
   void CaptureSky();            // sky_: the whole wall, once
   void PasteSky(std::vector<unsigned char>& rgba) const;  // sky_ where the overview drew nothing
   void AddSailDecor(const Overlay& o);
+  void AddCurvedTether(const Overlay& o);  // the overview's segmented tether (header comment)
+  void ThinTether();                       // the tether's geoms at true thickness (close-ups)
+  void SubmitBowPanel();                   // the shape panel's background, title and labels
+  int LineThickness() const;               // of the shape panel's curves [pixels]
+  void PaintBowLegend(std::vector<unsigned char>& rgba) const;  // its colour swatches
+  int TextWidth(const char* text) const;                        // of the normal font [pixels]
   void AddMapDecor(const Overlay& o);
   void AddTrack(double z, double x_min, double x_max, double ahead);
   void PlaceGround(View v, const double lookat[3]);
@@ -173,7 +203,15 @@ class FrameRenderer {
   double ground_period_ = 0;  // ground texture period along x and y [m]
   double scale_ = 1;          // height / 720
   double map_half_h_ = 0;     // north-south half extent of the map in the last frame [m]
-  int body_balloon_ = -1, body_sail_ = -1, geom_rudder_ = -1, geom_ground_ = -1, geom_tether_ = -1;
+  int body_balloon_ = -1, body_sail_ = -1, geom_rudder_ = -1, geom_ground_ = -1;
+  std::vector<char> tether_geom_;  // per geom: the rigid "tether" or a chain's "seg{i}"
+  TetherBow bow_;                  // of the frame submitted; not valid() for a rigid tether
+  mjrRect panel_ = {0, 0, 0, 0};   // the shape panel with its frame (width 0: none fits)
+  mjrRect plot_ = {0, 0, 0, 0};    // its plot rectangle
+  double plot_scale_ = 0;          // [m] at the plot's edges (BowPanelScale)
+  int legend_x_[2] = {0, 0};       // its legend's swatches, left ends [pixels]
+  std::string title_;              // its title
+  bool plotted_ = false;           // the last frame had the panel
   int site_hinge_ = -1, jnt_x_ = -1;
   std::vector<TrackPoint> track_;
   std::vector<unsigned char> readback_;  // OpenGL's bottom-up rows
@@ -200,8 +238,8 @@ class FrameRenderer {
   };
   std::vector<Label> labels_;  // of the view being drawn
   struct PendingLabel {
-    View view;
-    int x, y;  // window pixel of the text's lower left corner
+    bool skip_insets;  // the overview's: not painted over the insets drawn after it
+    int x, y;          // window pixel of the text's lower left corner
     std::string text;
   };
   std::vector<PendingLabel> pending_labels_;

@@ -101,6 +101,22 @@ int VideoFrameCount(double duration, const RenderOptions& opts) {
 RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, double)>& advance,
                       const std::function<Overlay(EngineSim&)>& overlay, double duration,
                       const RenderOptions& opts) {
+  RenderSource source;
+  source.model = sim.model();
+  source.data = sim.data();
+  source.time = [&sim] { return sim.time(); };
+  source.advance = [&sim, &advance](double t) { advance(sim, t); };
+  source.overlay = [&sim, &overlay] { return overlay(sim); };
+  RenderOptions o = opts;
+  if (std::isnan(o.style.wind_balloon)) o.style.wind_balloon = sim.params().V35;
+  if (std::isnan(o.style.wind_sail)) o.style.wind_sail = sim.params().V20;
+  return RenderRun(source, duration, o);
+}
+
+RenderStats RenderRun(const RenderSource& source, double duration, const RenderOptions& opts) {
+  if (!source.model || !source.data || !source.time || !source.advance || !source.overlay) {
+    throw std::invalid_argument("RenderRun: the source lacks its model, data or functions");
+  }
   const int n = VideoFrameCount(duration, opts);
   const double dt_frame = opts.speed / opts.fps;
   const auto t0 = Clock::now();
@@ -109,11 +125,8 @@ RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, doubl
   VideoEncoder encoder(opts.out, opts.width, opts.height, opts.fps, FrameLayout::kRgbaBottomUp);
 
   // frame k at t_k = t_start + k * dt_frame; the last frame at or before the end
-  const double t_start = sim.time();
-  FrameStyle style = opts.style;
-  if (std::isnan(style.wind_balloon)) style.wind_balloon = sim.params().V35;
-  if (std::isnan(style.wind_sail)) style.wind_sail = sim.params().V20;
-  FrameRenderer renderer(sim.model(), opts.width, opts.height, style);
+  const double t_start = source.time();
+  FrameRenderer renderer(source.model, opts.width, opts.height, opts.style);
   const bool bar = opts.progress && isatty(STDERR_FILENO);
 
   // the writer thread: frames from the queue into ffmpeg's pipe; a failure stops the queue, and
@@ -148,11 +161,11 @@ RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, doubl
 
   std::vector<unsigned char> rgb;  // for on_frame: RGB rows from the top
   auto ts = Clock::now();
-  advance(sim, t_start);
+  source.advance(t_start);
   stats.simulate_s += Since(ts);
-  double t_frame = sim.time();
+  double t_frame = source.time();
   ts = Clock::now();
-  renderer.Submit(sim.data(), overlay(sim));
+  renderer.Submit(source.data, source.overlay());
   stats.render_s += Since(ts);
   for (int k = 0; k < n; ++k) {
     // frame k is with the rasterizer's threads: meanwhile the simulation goes on to frame k + 1
@@ -161,9 +174,9 @@ RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, doubl
     double t_next = 0;
     if (k + 1 < n) {
       ts = Clock::now();
-      advance(sim, t_start + (k + 1) * dt_frame);
-      next = overlay(sim);
-      t_next = sim.time();
+      source.advance(t_start + (k + 1) * dt_frame);
+      next = source.overlay();
+      t_next = source.time();
       stats.simulate_s += Since(ts);
     }
     ts = Clock::now();
@@ -181,7 +194,7 @@ RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, doubl
     ++stats.frames;
     if (k + 1 < n) {
       ts = Clock::now();
-      renderer.Submit(sim.data(), next);
+      renderer.Submit(source.data, next);
       stats.render_s += Since(ts);
       t_frame = t_next;
     }

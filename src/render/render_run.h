@@ -53,13 +53,32 @@ struct RenderStats {
 // frames between the renderer and the writer thread: 4 frames of 1280x720 RGBA are 15 MB
 inline constexpr int kVideoQueueDepth = 4;
 
-// Renders sim from its current state to duration [s] of simulated time into opts.out.
-//   advance(sim, t):  steps the simulation (at its own step) until sim.time() reaches t [s]
-//   overlay(sim):     the numbers shown for the current state (Overlay: t, y, y_d, delta, psi)
+// What RenderRun draws of a simulation, whatever its engine: the rigid EngineSim (its own model
+// and data), or the segmented tether's ChainSim (its data drawn in its display model,
+// chain_display.h, with the nodes in the overlay).
+struct RenderSource {
+  const mjModel* model = nullptr;  // the model drawn (FrameRenderer's required names)
+  // the simulation's state in that model's layout; qpos, qvel, ctrl and time are read at every frame
+  const mjData* data = nullptr;
+  std::function<double()> time;  // simulated time now [s]
+  std::function<void(double)>
+      advance;                       // steps (at the simulation's own step) until time() >= t [s]
+  std::function<Overlay()> overlay;  // the numbers shown, and a segmented tether's nodes, now
+};
+
+// Renders the source from its current state to duration [s] of simulated time into opts.out.
+// The style's winds are drawn as given (NaN: no arrows).
 // Everything is checked before the first frame: the options (VideoFrameCount), the output (a regular
 // file or a new name in an existing, writable folder; io/atomic_file.h) and ffmpeg (VideoEncoder).
 // Throws InputError for those, OutputError when ffmpeg fails or the video cannot be written, and
-// whatever advance() throws; the output is then unchanged and no temporary file is left.
+// whatever advance() throws; the output is then unchanged and no temporary file is left;
+// std::invalid_argument for a source without its model, data or functions.
+RenderStats RenderRun(const RenderSource& source, double duration, const RenderOptions& opts);
+
+// The same for the rigid engine sim:
+//   advance(sim, t):  steps the simulation (at its own step) until sim.time() reaches t [s]
+//   overlay(sim):     the numbers shown for the current state (Overlay: t, y, y_d, delta, psi)
+// with the style's winds, when NaN, sim.params()' V35 and V20.
 RenderStats RenderRun(EngineSim& sim, const std::function<void(EngineSim&, double)>& advance,
                       const std::function<Overlay(EngineSim&)>& overlay, double duration,
                       const RenderOptions& opts);

@@ -238,6 +238,14 @@ Invocation RenderCase(const fs::path& d, const std::vector<std::string>& extra,
   return Invocation{args, expect};
 }
 
+// the same with the tether segmented (20 segments)
+Invocation RenderSegmentsCase(const fs::path& d, const std::vector<std::string>& extra,
+                              const std::vector<std::string>& expect) {
+  Invocation inv = RenderCase(d, extra, expect);
+  inv.args[1] = WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\n");
+  return inv;
+}
+
 const std::vector<CliCase>& Cases() {
   static const std::vector<CliCase> cases = {
       {"missing_scenario_file",
@@ -533,12 +541,36 @@ const std::vector<CliCase>& Cases() {
              {"run", sc, "--engine", "analytic", "--out", (d / "o").string(), "--no-progress"},
              {"--engine: engine \"analytic\" cannot fly the segmented tether", "mujoco"}};
        }},
-      {"render_segments",
+      // a segmented tether renders (CliTest.RenderDrawsASegmentedTether); its bad options are
+      // refused as the rigid one's
+      {"render_segments_fps_zero",
        [](const fs::path& d) {
-         const std::string sc =
-             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\n");
+         return RenderSegmentsCase(d, {"--fps", "0"}, {"--fps", "out of range"});
+       }},
+      {"render_segments_too_many_frames",
+       [](const fs::path& d) {
+         return RenderSegmentsCase(d, {"--speed", "1e-5"},
+                                   {"--speed", "above the limit of 100000 frames"});
+       }},
+      {"render_segments_odd_size",
+       [](const fs::path& d) {
+         auto inv = RenderSegmentsCase(d, {}, {"--size", "\"161x120\" is not a frame size"});
+         inv.args[5] = "161x120";
+         return inv;
+       }},
+      {"render_segments_out_not_named_mp4",
+       [](const fs::path& d) {
+         auto inv = RenderSegmentsCase(d, {}, {"is not named as an MP4", "ending in .mp4"});
+         inv.args[3] = (d / "v.avi").string();
+         return inv;
+       }},
+      {"render_segments_engine_analytic",
+       [](const fs::path& d) {
+         const std::string sc = WriteScenario(
+             d, Replace(ShortScenario(), "engine = \"mujoco\"", "engine = \"analytic\"") +
+                    "\n[tether]\nmodel = \"segments\"\n");
          return Invocation{{"render", sc, "--out", (d / "v.mp4").string(), "--no-progress"},
-                           {"tether.model: the video draws the rigid tether only"}};
+                           {"simulation.engine", "runs only in MuJoCo with RK4"}};
        }},
       {"export_segments_negative",
        [](const fs::path&) {
@@ -1783,6 +1815,34 @@ TEST(CliTest, TwoRendersIntoOneFileBothGiveADecodableVideo) {
   const CliResult ra = WaitCli(a), rb = WaitCli(b);
   EXPECT_EQ(ra.exit_code, 0) << ra.err;
   EXPECT_EQ(rb.exit_code, 0) << rb.err;
+  EXPECT_EQ(Entries(dir), (std::set<std::string>{"scenario.toml", "v.mp4"}));
+  FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                   "stream=nb_read_frames -of csv=p=0 '" +
+                   (dir / "v.mp4").string() + "'")
+                      .c_str(),
+                  "r");
+  char buf[64] = {};
+  ASSERT_NE(p, nullptr);
+  const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
+  pclose(p);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(std::atoi(buf), 100);
+  fs::remove_all(dir);
+}
+
+// `render` of the 10 s scenario with 20 segments: the video of the curved tether
+TEST(CliTest, RenderDrawsASegmentedTether) {
+  if (!HaveProgram("ffmpeg") || !HaveProgram("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe missing";
+  const fs::path dir = TempDir("cli_render_segments");
+  const std::string s = WriteScenario(dir, ShortScenario() + "\n[tether]\nmodel = \"segments\"\n");
+  // 10 s at 1 simulated s per video s and 10 fps: 100 frames
+  const CliResult r = RunCli({"render", s, "--out", (dir / "v.mp4").string(), "--size", "320x240",
+                              "--speed", "1", "--fps", "10", "--no-progress"},
+                             dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote " + (dir / "v.mp4").string() + " (100 frames at 320x240"),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(Entries(dir), (std::set<std::string>{"scenario.toml", "v.mp4"}));
   FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
                    "stream=nb_read_frames -of csv=p=0 '" +
