@@ -1,5 +1,6 @@
 // Frames of a scenario's video, rendered without encoding: for comparing renderers (picture and
-// cost) and for profiling the renderer alone.
+// cost) and for profiling the renderer alone. A segmented tether's scenario is drawn as
+// `stratosat render` draws it (render/chain_display.h).
 //
 //   render_frames SCENARIO [--size 1280x720] [--frames N] [--dump DIR] [--at K,K,...]
 //                 [--profile FIRST] [--raw FILE]
@@ -28,12 +29,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "io/scenario.h"
+#include "render/chain_display.h"
 #include "render/frame_renderer.h"
 #include "render/render_run.h"
 #include "sim/scenario_run.h"
@@ -91,11 +94,21 @@ int main(int argc, char** argv) {
     const int n_all = VideoFrameCount(sc.duration, ro);
     const int n = limit >= 0 ? static_cast<int>(std::min<long>(limit, n_all)) : n_all;
     ScenarioRun run(sc, "mujoco");
-    EngineSim& sim = *run.engine();
     FrameStyle style = ro.style;
-    style.wind_balloon = sim.params().V35;
-    style.wind_sail = sim.params().V20;
-    FrameRenderer renderer(sim.model(), ro.width, ro.height, style);
+    style.wind_balloon = sc.params.V35;
+    style.wind_sail = sc.params.V20;
+    // a segmented tether: its state drawn in its display model, as `stratosat render` draws it
+    ModelPtr display;
+    RenderSource chain;
+    if (run.chain()) {
+      display = ChainDisplayModel(sc.params, run.chain()->spec(), run.chain()->model());
+      std::function<double(double)> y_d;
+      if (!sc.open_loop) y_d = [&sc](double t) { return sc.trajectory.Eval(t)[0]; };
+      chain = ChainRenderSource(
+          *run.chain(), display.get(), [](double) {}, y_d);
+    }
+    FrameRenderer renderer(chain.model ? chain.model : run.engine()->model(), ro.width, ro.height,
+                           style);
     const double dt_frame = ro.speed / ro.fps;
     std::vector<unsigned char> rgb;
     std::ofstream raw;
@@ -104,18 +117,25 @@ int main(int argc, char** argv) {
     for (int k = 0; k < n; ++k) {
       const double t = k * dt_frame;
       while (!run.done() && run.time() < t - 0.5 * sc.dt) run.Step();
-      const State s = sim.GetState();
       Overlay ov;
-      ov.t = run.time();
-      ov.y = s.q[kY];
-      if (!sc.open_loop) ov.y_d = sc.trajectory.Eval(ov.t)[0];
-      ov.delta = sim.Delta();
-      ov.psi = s.q[kPsi];
+      const mjData* data = chain.data;
+      if (chain.model) {
+        ov = chain.overlay();
+      } else {
+        EngineSim& sim = *run.engine();
+        const State s = sim.GetState();
+        ov.t = run.time();
+        ov.y = s.q[kY];
+        if (!sc.open_loop) ov.y_d = sc.trajectory.Eval(ov.t)[0];
+        ov.delta = sim.Delta();
+        ov.psi = s.q[kPsi];
+        data = sim.data();
+      }
       const auto t0 = std::chrono::steady_clock::now();
       const double c0 = CpuSeconds();
       const bool profiled = profile_from >= 0 && k >= profile_from;
       if (profiled) CALLGRIND_TOGGLE_COLLECT;
-      renderer.Render(sim.data(), ov, rgb);
+      renderer.Render(data, ov, rgb);
       if (profiled) CALLGRIND_TOGGLE_COLLECT;
       render_cpu += CpuSeconds() - c0;
       render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
