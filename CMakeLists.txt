@@ -114,6 +114,11 @@ add_executable(campaign_benchmark benchmarks/campaign_benchmark.cc)
 target_link_libraries(campaign_benchmark PRIVATE stratosat_campaign)
 target_compile_definitions(campaign_benchmark PRIVATE STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
 
+# step cost of the segmented tether's two engines against N (benchmarks/chain_benchmark.cc)
+add_executable(chain_benchmark benchmarks/chain_benchmark.cc)
+target_link_libraries(chain_benchmark PRIVATE stratosat_mujoco stratosat_analytic stratosat_env)
+target_compile_definitions(chain_benchmark PRIVATE STRATOSAT_SOURCE_DIR="${STRATOSAT_SOURCE_DIR}")
+
 # frames of a scenario's video without encoding: picture comparisons and renderer profiles
 # (benchmarks/render_frames.cc says how)
 add_executable(render_frames benchmarks/render_frames.cc)

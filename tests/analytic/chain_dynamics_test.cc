@@ -171,11 +171,15 @@ TEST(ChainDynamics, AccelerationsMatchMujoco) {
         std::printf("N = %2d, %s balloon: max |q''_analytic - qacc_MuJoCo| %.3g (scale %.3g)\n", n,
                     fixed ? "fixed" : "free", c.worst, c.scale);
         // two independent computations of the same equations, O(N) here and MuJoCo's dense mass
-        // matrix, formed about the tree's centre of mass 15 km away with entries of 1e12 kg m^2:
-        // what is left is rounding and the segments' axial inertia (MuJoCo's 1.4e-5 kg m^2, none
-        // here: 2e-11 of their inertia across). Measured: 1e-16 with the balloon fixed at every N,
-        // 3e-14 .. 1.2e-9 of the scale with it free (N = 7 .. 40), growing with N
-        EXPECT_LT(c.worst, 1e-8 * c.scale) << "N " << n << " fixed " << fixed;
+        // matrix, formed about the tree's centre of mass 15 km away with entries of 1e12 kg m^2;
+        // MuJoCo's segments also have an axial inertia (1.4e-5 kg m^2, 2e-11 of their inertia
+        // across) that these thin rods lack. Measured with the balloon fixed: 2e-16 at every N.
+        // With it free the gap grows with N: 3e-14, 9e-11, 1.1e-9, 7e-9 of the scale at N = 7,
+        // 20, 40, 80 (the bound leaves a factor 7 at N = 80; which side loses these digits was not
+        // established: both conserve energy to 1e-8 over 2000 s).
+        // (fixed: an absolute floor of 1e-15 rad/s^2, the rounding of accelerations of order 1e-2)
+        const double bound = fixed ? 1e-15 + 1e-12 * c.scale : 5e-8 * c.scale;
+        EXPECT_LT(c.worst, bound) << "N " << n << " fixed " << fixed;
         EXPECT_GT(c.scale, 1e-6);  // the loads do accelerate the chain
       }
     }
@@ -206,6 +210,10 @@ TEST(ChainDynamics, OneSegmentIsTheRigidLagrangeModel) {
                      p.x_OR * (-a.A_R[0] * sp + a.A_R[1] * cp));
   c.Solve(&qdd);
   const Vec6 ref = rigid.Acceleration(q6, qd6, delta, air);
+  double worst = 0;
+  for (int i = 0; i < 6; ++i) worst = std::max(worst, std::fabs(qdd[i] - ref[i]));
+  std::printf("N = 1 against the Lagrange model: max |dq''| %.3g (largest %.3g)\n", worst,
+              ref.cwiseAbs().maxCoeff());
   for (int i = 0; i < 6; ++i) {
     // rounding of two different algorithms on terms up to 1e4 (forces) over inertias up to 1e10
     EXPECT_NEAR(qdd[i], ref[i], 1e-11 + 1e-10 * std::fabs(ref[i])) << i;
