@@ -31,25 +31,25 @@ TEST(ChainDisplay, AddsTheRigidDisplayPartsAndKeepsTheChainsKinematics) {
   const ModelPtr display = ChainDisplayModel(p, chain.spec(), chain.model());
   const mjModel* c = chain.model();
   const mjModel* d = display.get();
-  // what the chain's own model lacks and the video needs (frame_renderer.h)
+  // what the video needs (frame_renderer.h) and the chain's own model lacks (today all of them;
+  // whatever the chain's MJCF gains later is not doubled)
+  int missing = 0;
   for (const char* name : {"ground", "boom"}) {
-    EXPECT_LT(mj_name2id(c, mjOBJ_GEOM, name), 0) << name;
     EXPECT_GE(mj_name2id(d, mjOBJ_GEOM, name), 0) << name;
+    missing += mj_name2id(c, mjOBJ_GEOM, name) < 0;
   }
-  EXPECT_LT(mj_name2id(c, mjOBJ_SITE, "rudder_hinge"), 0);
+  EXPECT_EQ(d->ngeom, c->ngeom + missing);  // one wing, one rudder, one of each segment
   const int site = mj_name2id(d, mjOBJ_SITE, "rudder_hinge");
   ASSERT_GE(site, 0);
   EXPECT_EQ(d->site_bodyid[site], mj_name2id(d, mjOBJ_BODY, mjcf_names::kSail));
-  // the rigid model's headlight and hinge position, not MuJoCo's defaults
+  // the rigid model's headlight and hinge position
   const ModelPtr rigid = LoadMjcfText(BuildMjcf(p), "rigid");
   const int rsite = mj_name2id(rigid.get(), mjOBJ_SITE, "rudder_hinge");
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(d->site_pos[3 * site + k], rigid->site_pos[3 * rsite + k]);
     EXPECT_EQ(d->vis.headlight.ambient[k], rigid->vis.headlight.ambient[k]);
+    EXPECT_EQ(d->vis.headlight.diffuse[k], rigid->vis.headlight.diffuse[k]);
   }
-  EXPECT_NE(c->vis.headlight.ambient[0], rigid->vis.headlight.ambient[0]);
-  // one wing and one rudder: nothing the chain has is doubled
-  EXPECT_EQ(d->ngeom, c->ngeom + 2);  // + ground, boom
   // the chain's qpos means the same in both: bend it everywhere, compare every body's pose
   mjData* dc = chain.data();
   DataPtr dd(mj_makeData(d));

@@ -16,6 +16,7 @@
 #include "mujoco/chain_mjcf.h"
 #include "mujoco/chain_sim.h"
 #include "mujoco/engine_sim.h"
+#include "mujoco/mjcf_builder.h"
 #include "render/bow_panel.h"
 #include "render/chain_display.h"
 #include "render/frame_renderer.h"
@@ -91,8 +92,12 @@ void Bend(ChainSim& chain, const std::vector<double>& alpha, const std::vector<d
     prev_a = alpha[i];
     prev_b = beta[i];
   }
-  d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "sail_level_alpha")]] = prev_a;
-  d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "sail_level_beta")]] = prev_b;
+  const int la = mj_name2id(m, mjOBJ_JOINT, mjcf_names::kLevelAlpha);
+  const int lb = mj_name2id(m, mjOBJ_JOINT, mjcf_names::kLevelBeta);
+  ASSERT_GE(la, 0);
+  ASSERT_GE(lb, 0);
+  d->qpos[m->jnt_qposadr[la]] = prev_a;
+  d->qpos[m->jnt_qposadr[lb]] = prev_b;
 }
 
 // where the overview draws node i with the bow 10x (FrameStyle's default), computed here from
