@@ -34,7 +34,7 @@ TEST(AnalyticChain, ConservesEnergyWithoutDragAndDamping) {
   for (int n : {20, 80}) {
     ChainSpec spec;
     spec.segments = n;
-    AnalyticChain c(p, spec, n == 80 ? 0.05 : 0.1, PaperAir(p));
+    AnalyticChain c(p, spec, 0.1, PaperAir(p));
     c.SetLoads(kChainGravityBuoyancy);
     State s = Tilted();
     s.qd[kX] = 0;
@@ -46,16 +46,17 @@ TEST(AnalyticChain, ConservesEnergyWithoutDragAndDamping) {
     r.SetStraightState(rest);
     const double swing = e0 - r.Energy();
     double drift = 0;
-    const int steps = n == 80 ? 40000 : 20000;
-    for (int k = 0; k < steps; ++k) {
+    for (int k = 0; k < 20000; ++k) {
       c.Step(0.0);
       if (k % 100 == 99) drift = std::max(drift, std::fabs(c.Energy() - e0));
     }
     std::printf("N = %d: swing %.6g J, max drift over 2000 s %.3g J (%.3g relative)\n", n, swing,
                 drift, drift / swing);
     ASSERT_GT(swing, 0);
-    // the bound (N = 80 at 0.05 s: its fastest transverse mode, 2 sqrt(T / (m L)) =
-    // 9.2 rad/s, is beyond RK4's stability limit 2.8 / 0.1 s)
+    // the bound. N = 80 is the largest of the study that 0.1 s steps: its
+    // fastest transverse mode, the zigzag of rods turning about their centres,
+    // 2 sqrt(3 T / (m_seg L)) = 16 rad/s, is within RK4's stability limit 2.8 / 0.1 s (N = 160's
+    // 32 rad/s is not)
     EXPECT_LT(drift / swing, 1e-6);
   }
 }
