@@ -193,6 +193,22 @@ std::vector<StepMode> StepModes(const StepStabilityInput& in) {
     oscillation("superpressure_heave", "the superpressure heave", std::sqrt(k / p.TotalMass()));
   }
 
+  // a segmented tether's fastest transverse and axial modes (step_stability.h)
+  if (in.tether_segments > 0) {
+    const double L = p.l / in.tether_segments, m = p.m_T / in.tether_segments;
+    const double T = p.m_T * air0.g_T + p.m_S * air0.g_S;
+    oscillation("tether_zigzag",
+                "the segmented tether's fastest transverse mode (" +
+                    std::to_string(in.tether_segments) + " segments)",
+                std::sqrt(12.0 * T / (m * L)));
+    if (in.tether_EA > 0) {
+      oscillation(
+          "tether_stretch",
+          "the segmented tether's fastest axial mode (EA = " + NumberText(in.tether_EA, 4) + " N)",
+          std::sqrt(4.0 * in.tether_EA / L / m));
+    }
+  }
+
   if (!in.closed_loop && a > 0) {
     oscillation("sail_weathervane", "the sail's weathervane oscillation with the rudder fixed",
                 std::sqrt(a));

@@ -53,7 +53,19 @@
 //    -a psi, omega = sqrt(a), a at the start with the fixed rudder (in closed loop the rudder law
 //    replaces it). The isolated yaw row: in a run the sail's force also moves the sail sideways,
 //    which turns its airflow; the open-loop demo's swings take 6.3-6.8 s against its 7.0 s.
-//  The three passive modes are integrated, not held: their limit is the integrator's on the
+//  * tether_zigzag (a segmented tether, mujoco/chain_mjcf.h): its fastest transverse mode, the
+//    neighbouring segments turning opposite ways about their centres. A thin rod of mass m = m_T/N
+//    and length L = l/N between two nodes has the kinetic energy m/6 (|v_a|^2 + v_a . v_b +
+//    |v_b|^2) (analytic/chain_dynamics.h): with the nodes' lateral motions alternating in sign,
+//    v_b = -v_a, every node carries m/3 per rod minus 2 m/6, i.e. m/3, against the stiffness of
+//    the tension T on both rods, 2 T / L each side: omega^2 = 4 T / (L m/3) = 12 T / (m L), at
+//    most with the top's tension T = m_T g_T + m_S g_S (our derivation; the chain's lateral
+//    eigenfrequencies of chain_sim_test's linearization stay below it: tests/mujoco/
+//    chain_sim_test.cc: 0.92-0.97 of it). 20 segments: 3.9 rad/s, 80: 15.8 rad/s (limit 0.18 s),
+//    160: 31.6 rad/s (0.089 s).
+//  * tether_stretch (a segmented tether with EA): the segments' masses on their axial springs
+//    k = EA / L moving opposite ways, omega^2 = 4 k / m at most (our derivation, as above).
+//  The passive modes are integrated, not held: their limit is the integrator's on the
 //  imaginary axis, omega h* = 2 sqrt(2) for RK4 (|R(i y)|^2 = 1 - y^6/72 + y^8/576 = 1 at y^2 = 8)
 //  and omega h* = 2 for the semi-implicit Euler (the trace of its update, 2 - omega^2 h^2, reaches
 //  -2). With the paper's parameters the pendulum's and the heave's limits are ~100 s and the
@@ -89,7 +101,8 @@ namespace stratosat {
 enum class StepScheme { kRk4, kSemiImplicitEuler };
 
 struct StepMode {
-  std::string key;      // "yaw_loop", "tether_pendulum", "superpressure_heave", "sail_weathervane"
+  std::string key;      // "yaw_loop", "tether_pendulum", "superpressure_heave", "sail_weathervane",
+                        // "tether_zigzag", "tether_stretch"
   std::string name;     // in words, for messages
   double rate = 0;      // [1/s] the continuous mode's fastest |s| (omega for an oscillation)
   double period_s = 0;  // [s] 2 pi / (its imaginary part); 0 when it does not oscillate
@@ -130,6 +143,8 @@ struct StepStabilityInput {
   ControllerConfig controller;  // closed loop: its gains k_d3, k_p3
   double open_loop_delta = 0;   // open loop: the fixed rudder deflection [rad]
   StepScheme scheme = StepScheme::kRk4;
+  int tether_segments = 0;  // a segmented tether's N (0: the rigid rod)
+  double tether_EA = 0;     // its axial stiffness [N] (0: inextensible)
 };
 
 // the modes above that the run has (each with a limit > 0; infinite when none was found)

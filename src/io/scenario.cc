@@ -310,6 +310,10 @@ std::vector<StepMode> ScenarioStepModes(const Scenario& sc, const Air& air) {
   in.controller = sc.controller;
   in.open_loop_delta = sc.open_loop_delta;
   in.scheme = sc.integrator == "Euler" ? StepScheme::kSemiImplicitEuler : StepScheme::kRk4;
+  if (sc.tether_model.segmented) {
+    in.tether_segments = sc.tether_model.segments;
+    in.tether_EA = sc.tether_model.EA;
+  }
   return StepModes(in);
 }
 

@@ -219,6 +219,44 @@ TEST(StepStability, PaperScenarioHasTheYawLoopAndThePendulum) {
   EXPECT_EQ(RefusingMode(modes, sc.dt), nullptr);
 }
 
+TEST(StepStability, SegmentedTetherHasItsZigzagAndStretchModes) {
+  // the segmented scenarios: the tether's fastest transverse mode (and with EA its axial one) join
+  // the rigid modes, with the closed forms of step_stability.h; 160 segments at the scenario's
+  // 0.1 s step are warned about (the run diverges: README "Flexible tether"), 80 are not
+  const std::string base =
+      ReadText(std::string(STRATOSAT_SOURCE_DIR) + "/scenarios/paper_orbit_change_segments20.toml");
+  for (int n : {20, 80, 160}) {
+    std::string text = base;
+    const std::string key = "\nsegments = 20";
+    const auto at = text.find(key);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, key.size(), "\nsegments = " + std::to_string(n) + "\nEA = 7.85e4");
+    const std::string rel = "params = \"../models/params.toml\"";
+    text.replace(text.find(rel), rel.size(),
+                 "params = \"" + std::string(STRATOSAT_MODELS_DIR) + "/params.toml\"");
+    const Scenario sc = ParseScenario(text, "segmented.toml", ".");
+    const auto modes = ScenarioStepModes(sc, *MakeEnvironment(sc));
+    const StepMode* zigzag = Find(modes, "tether_zigzag");
+    const StepMode* stretch = Find(modes, "tether_stretch");
+    ASSERT_NE(zigzag, nullptr);
+    ASSERT_NE(stretch, nullptr);
+    const Params& p = sc.params;
+    const double L = p.l / n, m = p.m_T / n;
+    // the paper's world: Table 1's gravities at the start, so the closed forms to rounding
+    EXPECT_NEAR(zigzag->rate, std::sqrt(12 * (p.m_T * p.g_T + p.m_S * p.g_S) / (m * L)),
+                1e-12 * zigzag->rate);
+    EXPECT_NEAR(stretch->rate, std::sqrt(4 * 7.85e4 / L / m), 1e-12 * stretch->rate);
+    EXPECT_DOUBLE_EQ(zigzag->limit_s, OscillationStepLimit(zigzag->rate, StepScheme::kRk4));
+    bool warned = false;
+    for (const std::string& w : StepWarnings(modes, sc.dt)) {
+      warned = warned || w.find("fastest transverse mode") != std::string::npos;
+    }
+    EXPECT_EQ(warned, n == 160) << n;
+    // a passive mode is warned about, never refused (the yaw loop alone is)
+    EXPECT_EQ(RefusingMode(modes, sc.dt), nullptr);
+  }
+}
+
 TEST(StepStability, SailStiffnessScalesWithTheDensityAtTheSail) {
   // USSA76's air at 20 km is ten times denser than Table 1's rho_S: the stiffness, a dynamic
   // pressure times the same geometry, scales with it (the airspeed is 25 m/s in both); 1e-6 for

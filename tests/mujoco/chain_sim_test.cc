@@ -262,6 +262,25 @@ TEST(ChainSim, LateralFrequenciesMatchTheHangingChain) {
   }
 }
 
+TEST(ChainSim, FastestLateralModeIsBelowTheStepLimitEstimate) {
+  // the step-stability estimate of the segmented tether's fastest transverse mode
+  // (control/step_stability.h, tether_zigzag: omega^2 = 12 T / (m L) with the top's tension)
+  // against the largest in-plane eigenfrequency of the hanging chain's linearization
+  Params p = PaperParams();
+  p.g_T = p.g_S;
+  for (int n : {10, 20, 40}) {
+    const std::vector<double> w = ChainFrequencies(p, n, n);
+    const double L = p.l / n, m = p.m_T / n;
+    const double estimate = std::sqrt(12.0 * (p.m_T * p.g_T + p.m_S * p.g_S) / (m * L));
+    std::printf("N = %d: fastest lateral mode %.4f rad/s, estimate %.4f rad/s (%.3f)\n", n,
+                w.back(), estimate, w.back() / estimate);
+    // an upper bound (the tension falls from the top's to the sail's weight, 0.80 of it, down the
+    // chain), and a close one: within 15% (the zigzag's local tension near the top)
+    EXPECT_LE(w.back(), estimate);
+    EXPECT_GT(w.back(), 0.85 * estimate);
+  }
+}
+
 TEST(ChainSim, ExtensibleTetherStartsAtItsStaticStretch) {
   // EA = 7.85e4 N (a 1 mm aramid line, E ~ 100 GPa): hanging still, each segment stretched by the
   // weight below it over k = EA / L, W_i = m_seg g_T (N - i) + m_S g_S (chain_sim.h)
