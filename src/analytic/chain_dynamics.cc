@@ -38,6 +38,8 @@ ChainDynamics::ChainDynamics(const Params& p, const ChainSpec& spec) : p_(p), sp
   acc_ = node_;
   Dp_.resize(static_cast<size_t>(n_) + 1);
   bp_.resize(static_cast<size_t>(n_) + 1);
+  lu_.resize(static_cast<size_t>(n_) + 1);
+  x_.resize(static_cast<size_t>(n_) + 1);
   r_B_.setZero();
   f_B_.setZero();
 }
@@ -175,7 +177,8 @@ double ChainDynamics::Solve(Eigen::VectorXd* qdd) {
     return v;
   };
   // block Gaussian elimination down the chain, then back substitution
-  std::vector<Eigen::PartialPivLU<Matrix4d>> lu(static_cast<size_t>(n) + 1);
+  std::vector<Eigen::PartialPivLU<Matrix4d>>& lu = lu_;
+  std::vector<Vector4d>& x = x_;
   Dp_[0] = D(0);
   bp_[0] = b(0);
   lu[0].compute(Dp_[0]);
@@ -187,7 +190,6 @@ double ChainDynamics::Solve(Eigen::VectorXd* qdd) {
     bp_[k] = b(i) - W * bp_[k - 1];
     lu[k].compute(Dp_[k]);
   }
-  std::vector<Vector4d> x(static_cast<size_t>(n) + 1);
   x[static_cast<size_t>(n)] = lu[static_cast<size_t>(n)].solve(bp_[static_cast<size_t>(n)]);
   for (int i = n - 1; i >= 0; --i) {
     const size_t k = static_cast<size_t>(i);

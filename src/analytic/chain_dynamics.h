@@ -109,7 +109,8 @@ class ChainDynamics {
   double psi_dot_ = 0, sail_moment_ = 0;
   // the block-tridiagonal solve's scratch
   std::vector<Eigen::Matrix4d> Dp_;
-  std::vector<Eigen::Vector4d> bp_;
+  std::vector<Eigen::Vector4d> bp_, x_;
+  std::vector<Eigen::PartialPivLU<Eigen::Matrix4d>> lu_;
   std::vector<Eigen::Vector3d> acc_;
 };
 
