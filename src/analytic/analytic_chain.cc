@@ -44,6 +44,14 @@ void AnalyticChain::SetStraightState(const State& s, double t) {
   qd[dyn_.BetaIndex(0)] = s.qd[kBeta];
   q[dyn_.PsiIndex()] = s.q[kPsi];
   qd[dyn_.PsiIndex()] = s.qd[kPsi];
+  // an extensible tether at the hanging chain's static stretch: slide i carries the weight below
+  // node i, m_seg g_T (N - i) + m_S g_S, on its spring k = EA / L (as ChainSim)
+  const int n = dyn_.segments();
+  for (int i = 0; i < n; ++i) {
+    if (dyn_.StretchIndex(i) < 0) continue;
+    const double below = p_.m_T / n * p_.g_T * (n - i) + p_.m_S * p_.g_S;
+    q[dyn_.StretchIndex(i)] = below / dyn_.StretchStiffness();
+  }
   SetState(q, qd, t);
 }
 
@@ -89,7 +97,7 @@ void AnalyticChain::Accelerations(double t, const Eigen::VectorXd& q, const Eige
       const Vec3 v = dyn_.SegmentCentreVelocity(i), wind = air_->WindAt(t, r_i);
       const Vec3 rel = {v[0] - wind[0], v[1] - wind[1], v[2] - wind[2]};
       const Vec3 fl = TetherDragPerLength(p_, air_->DensityAt(t, r_i), rel, dyn_.SegmentAxis(i));
-      const double len = L;  // inextensible
+      const double len = L + dyn_.SegmentStretch(i);  // the rod and its gap (as ChainSim)
       for (int c = 0; c < 3; ++c) {
         f[c] += len * fl[c];
         drag[c] += len * fl[c];

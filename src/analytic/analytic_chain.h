@@ -9,7 +9,7 @@
 //   balloon  weight m_B g_B, buoyancy -B and drag A_B at r_B (the Air's surroundings with r_T =
 //            the chord's midpoint)
 //   segment  weight m_seg g_T(r_i) at its centre r_i (N = 1: the surroundings' g_T); with tether
-//            drag, the law (T1) of model/tether_drag.h at r_i times the segment's length L
+//            drag, the law (T1) of model/tether_drag.h at r_i times the segment's length L + s_i
 //   sail     weight m_S g_S and the sail and rudder forces (model/aero.h, psi the sail's heading)
 //            at O_S, and their vertical moment about O_S,
 //            M_z = x_OA (-A_S1 sin psi + A_S2 cos psi) + x_OR (-A_R1 sin psi + A_R2 cos psi)
@@ -39,7 +39,7 @@ class AnalyticChain {
                 std::shared_ptr<const Air> air);
   void SetLoads(unsigned which) { loads_ = which; }  // ChainLoads bits (default: all but drag)
   // as ChainSim::SetStraightState: the tether straight along alpha and beta of s (the relative
-  // angles below the first zero); the chain is inextensible (chain_dynamics.h)
+  // angles below the first zero), an extensible one at the hanging chain's static stretch
   void SetStraightState(const State& s, double t = 0.0);
   // one RK4 step with the rudder deflection delta [rad] (clamped to +-delta_max) held
   void Step(double delta);

@@ -50,12 +50,6 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
     throw InputError("command line", "--engine", "unknown engine \"" + engine_ + "\"",
                      "mujoco, analytic");
   }
-  if (sc_.tether_model.segmented && engine_ == "analytic" && sc_.tether_model.EA > 0) {
-    throw InputError(
-        sc_.path, "tether.EA",
-        "engine \"analytic\" flies an inextensible chain (analytic/chain_dynamics.h)",
-        "no EA with engine \"analytic\", or engine \"mujoco\" for a stretching tether");
-  }
   if (engine_ == "analytic" && sc_.integrator != "RK4") {
     throw InputError(sc_.path, "simulation.integrator",
                      "the analytic model integrates with RK4 only",
@@ -107,6 +101,8 @@ ScenarioRun::ScenarioRun(const Scenario& sc, const std::string& engine)
     // the segmented tether's analytic engine (analytic/analytic_chain.h): O(N)
     ChainSpec spec;
     spec.segments = sc_.tether_model.segments;
+    spec.EA = sc_.tether_model.EA;
+    spec.stretch_damping_ratio = sc_.tether_model.stretch_damping_ratio;
     achain_ = std::make_unique<AnalyticChain>(sc_.params, spec, sc_.dt, air_);
     achain_->SetLoads(sc_.tether_drag.enabled ? kChainAllLoads
                                               : (kChainAllLoads & ~kChainTetherDrag));

@@ -89,44 +89,78 @@ TEST(AnalyticChain, FliesAsMujocosChain) {
   // engine against analytic for the segmented tether: N = 5, every load on (weights in a gravity
   // falling with height, balloon drag, sail and rudder, the segments' drag in a sheared wind whose
   // density and direction change with height and time: support/test_air.h), open loop with the
-  // rudder at 0.02 rad, 2000 s at 0.1 s
+  // rudder at 0.02 rad, 2000 s at 0.1 s; inextensible, and stretching (EA = 7.85e4 N, a 1 mm
+  // aramid line, damping ratio 0.1)
+  const Params& p = PaperParams();
+  for (double EA : {0.0, 7.85e4}) {
+    ChainSpec spec;
+    spec.segments = 5;
+    spec.EA = EA;
+    spec.stretch_damping_ratio = 0.1;
+    const double dt = 0.1, delta = 0.02;
+    auto air = std::make_shared<SmoothTestAir>(p.B);
+    AnalyticChain a(p, spec, dt, air);
+    ChainSim m(p, spec, dt);
+    a.SetLoads(kChainAllLoads);
+    m.SetLoads(kChainAllLoads);
+    m.SetAir(air);
+    a.SetStraightState(Tilted());
+    m.SetStraightState(Tilted());
+    m.SetDelta(delta);
+    double worst = 0, worst_psi = 0, worst_tension = 0;
+    for (int k = 0; k < 20000; ++k) {
+      a.Step(delta);
+      m.Step();
+      const std::vector<Vec3> ra = a.NodePositions(), rm = m.NodePositions();
+      for (size_t i = 0; i < ra.size(); ++i) {
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(ra[i][c] - rm[i][c]));
+      }
+      worst_psi = std::max(worst_psi, std::fabs(a.Kinematics().psi - m.Kinematics().psi));
+      if (k % 1000 == 999) {
+        worst_tension = std::max(worst_tension, std::fabs(a.Report().top_tension - m.TopTension()));
+      }
+    }
+    const std::vector<Vec3> r = a.NodePositions();
+    std::printf(
+        "N = 5, EA %.3g, 2000 s: max node distance %.3g m, max |dpsi| %.3g rad, max |dT| %.3g N; "
+        "the sail %.1f m east of the balloon, %.2f m below it\n",
+        EA, worst, worst_psi, worst_tension, r.back()[0] - r.front()[0],
+        r.back()[2] - r.front()[2]);
+    // rounding grown over 20000 steps of two different algorithms (measured: MuJoCo's own N = 1
+    // chain against its rigid engine leaves 3e-9 m, chain_sim_test), and the axial inertia of the
+    // segments that only MuJoCo has (2e-11 of their inertia across)
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_LT(worst_psi, 1e-9);
+    EXPECT_LT(worst_tension, 1e-6);
+  }
+}
+
+TEST(AnalyticChain, ExtensibleTetherStartsAtItsStaticStretch) {
+  // as chain_sim_test's: hanging still from a fixed balloon, each slide opened by the weight below
+  // it over k = EA / L is an equilibrium
   const Params& p = PaperParams();
   ChainSpec spec;
-  spec.segments = 5;
-  const double dt = 0.1, delta = 0.02;
-  auto air = std::make_shared<SmoothTestAir>(p.B);
-  AnalyticChain a(p, spec, dt, air);
-  ChainSim m(p, spec, dt);
-  a.SetLoads(kChainAllLoads);
-  m.SetLoads(kChainAllLoads);
-  m.SetAir(air);
-  a.SetStraightState(Tilted());
-  m.SetStraightState(Tilted());
-  m.SetDelta(delta);
-  double worst = 0, worst_psi = 0, worst_tension = 0;
-  for (int k = 0; k < 20000; ++k) {
-    a.Step(delta);
-    m.Step();
-    const std::vector<Vec3> ra = a.NodePositions(), rm = m.NodePositions();
-    for (size_t i = 0; i < ra.size(); ++i) {
-      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(ra[i][c] - rm[i][c]));
-    }
-    worst_psi = std::max(worst_psi, std::fabs(a.Kinematics().psi - m.Kinematics().psi));
-    if (k % 1000 == 999) {
-      worst_tension = std::max(worst_tension, std::fabs(a.Report().top_tension - m.TopTension()));
-    }
-  }
-  const std::vector<Vec3> r = a.NodePositions();
-  std::printf(
-      "N = 5, 2000 s: max node distance %.3g m, max |dpsi| %.3g rad, max |dT| %.3g N; the sail "
-      "%.1f m east of the balloon\n",
-      worst, worst_psi, worst_tension, r.back()[0] - r.front()[0]);
-  // rounding grown over 20000 steps of two different algorithms (measured: MuJoCo's own N = 1
-  // chain against its rigid engine leaves 3e-9 m, chain_sim_test), and the axial inertia of the
-  // segments that only MuJoCo has (2e-11 of their inertia across)
-  EXPECT_LT(worst, 1e-6);
-  EXPECT_LT(worst_psi, 1e-9);
-  EXPECT_LT(worst_tension, 1e-6);
+  spec.segments = 10;
+  spec.EA = 7.85e4;
+  spec.stretch_damping_ratio = 0.1;
+  spec.fixed_balloon = true;
+  State s;
+  s.q[kZ] = -35000;
+  AnalyticChain c(p, spec, 0.1, Environment::Paper(p, s));
+  c.SetLoads(kChainGravityBuoyancy);
+  c.SetStraightState(s);
+  const int n = spec.segments;
+  const double k = spec.EA / (p.l / n);
+  double stretch = 0;
+  for (int i = 0; i < n; ++i) stretch += (p.m_T / n * p.g_T * (n - i) + p.m_S * p.g_S) / k;
+  for (int step = 0; step < 1000; ++step) c.Step(0.0);
+  const std::vector<Vec3> r = c.NodePositions();
+  const double weight = p.m_T * p.g_T + p.m_S * p.g_S;
+  std::printf("stretch %.6f m, length %.6f m, top tension %.9f N (weight %.9f N)\n", stretch,
+              r.back()[2] - r.front()[2], c.Report().top_tension, weight);
+  // after 100 s nothing has moved beyond rounding (positions of 3.5e4 m carry 1e-11 m)
+  EXPECT_NEAR(r.back()[2] - r.front()[2], p.l + stretch, 1e-6);
+  EXPECT_NEAR(c.Report().top_tension, weight, 1e-9 * weight);
 }
 
 }  // namespace

@@ -34,6 +34,10 @@ void BentState(const ChainDynamics& c, Eigen::VectorXd* q, Eigen::VectorXd* qd) 
     (*q)[c.BetaIndex(i)] = 0.04 * std::cos(2.0 + 3 * i);
     (*qd)[c.AlphaIndex(i)] = 1e-3 * std::cos(0.5 + i);
     (*qd)[c.BetaIndex(i)] = -2e-3 * std::sin(0.3 + 2 * i);
+    if (c.StretchIndex(i) >= 0) {
+      (*q)[c.StretchIndex(i)] = 10.0 + i;
+      (*qd)[c.StretchIndex(i)] = 0.1 * std::sin(i);
+    }
   }
   (*q)[c.PsiIndex()] = 0.3;
   (*qd)[c.PsiIndex()] = 0.01;
@@ -81,6 +85,9 @@ Compared CompareWithMujoco(const ChainSpec& spec) {
   for (int i = 0; i < spec.segments; ++i) {
     map.push_back({c.AlphaIndex(i), m->jnt_dofadr[jnt(ChainJointName(i, "alpha"))]});
     map.push_back({c.BetaIndex(i), m->jnt_dofadr[jnt(ChainJointName(i, "beta"))]});
+    if (c.StretchIndex(i) >= 0) {
+      map.push_back({c.StretchIndex(i), m->jnt_dofadr[jnt(ChainJointName(i, "stretch"))]});
+    }
   }
   for (auto [a, dof] : map) {
     d->qpos[dof] = q[a];
@@ -160,26 +167,28 @@ Compared CompareWithMujoco(const ChainSpec& spec) {
 
 TEST(ChainDynamics, AccelerationsMatchMujoco) {
   for (int n : {1, 2, 7, 20, 40, 80}) {
-    {
-      const double EA = 0.0;
+    for (double EA : {0.0, 7.85e4}) {
       for (bool fixed : {false, true}) {
         ChainSpec spec;
         spec.segments = n;
         spec.EA = EA;
+        spec.stretch_damping_ratio = 0.1;
         spec.fixed_balloon = fixed;
         const Compared c = CompareWithMujoco(spec);
-        std::printf("N = %2d, %s balloon: max |q''_analytic - qacc_MuJoCo| %.3g (scale %.3g)\n", n,
-                    fixed ? "fixed" : "free", c.worst, c.scale);
+        std::printf(
+            "N = %2d, EA %.3g, %s balloon: max |q''_analytic - qacc_MuJoCo| %.3g (scale %.3g)\n", n,
+            EA, fixed ? "fixed" : "free", c.worst, c.scale);
         // two independent computations of the same equations, O(N) here and MuJoCo's dense mass
         // matrix, formed about the tree's centre of mass 15 km away with entries of 1e12 kg m^2;
         // MuJoCo's segments also have an axial inertia (1.4e-5 kg m^2, 2e-11 of their inertia
-        // across) that these thin rods lack. Measured with the balloon fixed: 2e-16 at every N.
-        // With it free the gap grows with N: 3e-14, 9e-11, 1.1e-9, 7e-9 of the scale at N = 7,
-        // 20, 40, 80 (the bound leaves a factor 7 at N = 80; which side loses these digits was not
-        // established: both conserve energy to 1e-8 over 2000 s).
-        // (fixed: an absolute floor of 1e-15 rad/s^2, the rounding of accelerations of order 1e-2)
-        const double bound = fixed ? 1e-15 + 1e-12 * c.scale : 5e-8 * c.scale;
-        EXPECT_LT(c.worst, bound) << "N " << n << " fixed " << fixed;
+        // across) that these thin rods lack. Measured, inextensible with the balloon fixed: 2e-16
+        // at every N (the bound: an absolute floor of 1e-15 rad/s^2, the rounding of accelerations
+        // of order 1e-2). Otherwise the gap grows with N: balloon free, inextensible, 3e-14,
+        // 9e-11, 1.1e-9, 7e-9 of the scale at N = 7, 20, 40, 80; extensible (the slides 10-90 m
+        // open), 5e-14, 1e-11, 4e-10, 8e-9. The bound leaves a factor 6 at N = 80; which side
+        // loses these digits was not established (both conserve energy to 1e-8 over 2000 s).
+        const double bound = fixed && EA == 0 ? 1e-15 + 1e-12 * c.scale : 5e-8 * c.scale;
+        EXPECT_LT(c.worst, bound) << "N " << n << " EA " << EA << " fixed " << fixed;
         EXPECT_GT(c.scale, 1e-6);  // the loads do accelerate the chain
       }
     }
@@ -267,7 +276,10 @@ TEST(ChainDynamics, RejectsBadSpecsAndStates) {
   s.segments = kMaxChainSegments + 1;
   EXPECT_THROW(ChainDynamics(p, s), std::invalid_argument);
   s.segments = 2;
-  s.EA = 7.85e4;  // extensible: MuJoCo's chain only
+  s.hinge_damping = 1.0;  // MuJoCo's chain only
+  EXPECT_THROW(ChainDynamics(p, s), std::invalid_argument);
+  s.hinge_damping = 0;
+  s.EA = -1;
   EXPECT_THROW(ChainDynamics(p, s), std::invalid_argument);
   s.EA = std::nan("");
   EXPECT_THROW(ChainDynamics(p, s), std::invalid_argument);

@@ -533,13 +533,13 @@ const std::vector<CliCase>& Cases() {
        [](const fs::path&) {
          return Invocation{{"export-mjcf", "--out", ""}, {"--out: is empty"}};
        }},
-      {"run_segments_extensible_analytic",
+      {"run_segments_analytic_bad_count",
        [](const fs::path& d) {
          const std::string sc =
-             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\nEA = 7.85e4\n");
+             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\nsegments = 0\n");
          return Invocation{
              {"run", sc, "--engine", "analytic", "--out", (d / "o").string(), "--no-progress"},
-             {"tether.EA: engine \"analytic\" flies an inextensible chain", "engine \"mujoco\""}};
+             {"tether.segments", "1"}};
        }},
       // a segmented tether renders (CliTest.RenderDrawsASegmentedTether); its bad options are
       // refused as the rigid one's
