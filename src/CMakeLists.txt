@@ -99,9 +99,11 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 add_library(stratosat_render render/offscreen_context.cc render/frame_renderer.cc
                              render/frame_queue.cc render/text_painter.cc
                              render/video_encoder.cc render/render_run.cc)
-# a segmented tether in the video: its bow, the shape panel, the display model (tinyxml2)
+# a segmented tether in the video: its bow, the shape panel, the display model (tinyxml2); the
+# analytic engines drawn in the MuJoCo models
 target_sources(stratosat_render PRIVATE render/tether_bow.cc render/bow_panel.cc
-                                        render/chain_display.cc)
+                                        render/chain_display.cc
+                                        render/analytic_display.cc)
 target_include_directories(stratosat_render PRIVATE ${OSMESA_INCLUDE_DIR})
 # libOSMesa is loaded with dlopen at the first render (render/offscreen_context.cc), not linked:
 # with it (and LLVM) linked every start of the program took ~0.1 s more

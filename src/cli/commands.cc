@@ -24,6 +24,7 @@
 #include "model/params.h"
 #include "mujoco/chain_mjcf.h"
 #include "mujoco/mjcf_builder.h"
+#include "render/analytic_display.h"
 #include "render/chain_display.h"
 #include "render/render_run.h"
 #include "render/video_encoder.h"
@@ -311,8 +312,9 @@ int RunRenderCommand(const RenderCommandOptions& o) {
   ro.out = o.out.empty() ? "out/" + sc.name + "/video.mp4" : o.out;
   ro.progress = o.progress;
   ro.style.title = sc.name;
-  // every check before the first frame: options, output, ffmpeg
+  // every check before the first frame: options, the engine (as `run` checks it), output, ffmpeg
   VideoFrameCount(sc.duration, ro);
+  ScenarioRun run(sc, o.engine);
   if (FindProgram("ffmpeg").empty()) {
     throw InputError("ffmpeg", "", "the program was not found on PATH; it encodes the video",
                      "install it, e.g. `apt-get install ffmpeg`");
@@ -335,14 +337,14 @@ int RunRenderCommand(const RenderCommandOptions& o) {
                      "a file name ending in .mp4, e.g. out/video.mp4");
   }
   NoteRemoved(RemoveStaleTemps(ro.out));
-  ScenarioRun run(sc, "mujoco");
   for (const std::string& w : run.step_warnings()) std::cerr << "warning: " << w << "\n";
   const Trajectory& traj = sc.trajectory;
   const bool closed = !sc.open_loop;
+  double last_delta = 0;  // the deflection of the last step (the rigid analytic model's overlay)
   auto step_to = [&](double t) {
     while (!run.done() && run.time() < t - 0.5 * sc.dt) {
       StopIfInterrupted();
-      run.Step();
+      last_delta = run.Step().delta;
     }
     StopIfInterrupted();
   };
@@ -357,25 +359,40 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     ov.psi = s.q[kPsi];
     return ov;
   };
-  // a segmented tether: the chain's state drawn in its display model (render/chain_display.h)
+  std::function<double(double)> y_d;
+  if (closed) y_d = [&traj](double t) { return traj.Eval(t)[0]; };
+  // a segmented tether: the chain's state drawn in its display model (render/chain_display.h);
+  // the analytic engines' states drawn in the MuJoCo engine's models (render/analytic_display.h)
   ModelPtr chain_display;
-  RenderSource chain_source;
+  std::unique_ptr<AnalyticChainDisplay> achain_display;
+  std::unique_ptr<RigidDisplay> rigid_display;
+  RenderSource source;
   if (ChainSim* chain = run.chain()) {
     chain_display = ChainDisplayModel(sc.params, chain->spec(), chain->model());
-    std::function<double(double)> y_d;
-    if (closed) y_d = [&traj](double t) { return traj.Eval(t)[0]; };
-    chain_source = ChainRenderSource(*chain, chain_display.get(), step_to, y_d);
+    source = ChainRenderSource(*chain, chain_display.get(), step_to, y_d);
+  } else if (AnalyticChain* achain = run.analytic_chain()) {
+    ChainSpec spec;
+    spec.segments = sc.tether_model.segments;
+    achain_display = std::make_unique<AnalyticChainDisplay>(sc.params, spec);
+    source = AnalyticChainRenderSource(*achain, *achain_display, step_to, y_d);
+  } else if (!run.engine()) {
+    rigid_display = std::make_unique<RigidDisplay>(sc.params, sc.mjcf_path);
+    source = PaperStateRenderSource(
+        *rigid_display, [&run] { return run.time(); }, [&run] { return run.state(); },
+        [&last_delta] { return last_delta; }, step_to, y_d);
+  }
+  if (source.model) {
     ro.style.wind_balloon = sc.params.V35;
     ro.style.wind_sail = sc.params.V20;
   }
   try {
-    const RenderStats st = chain_source.model
-                               ? RenderRun(chain_source, sc.duration, ro)
+    const RenderStats st = source.model
+                               ? RenderRun(source, sc.duration, ro)
                                : RenderRun(*run.engine(), advance, overlay, sc.duration, ro);
     std::cerr << "wrote " << ro.out << " (" << st.frames << " frames at " << ro.width << "x"
               << ro.height << ", " << st.wall_s << " s: simulate " << st.simulate_s << " s, render "
               << st.render_s << " s, waiting for the encoder " << st.encode_s
-              << " s; the three overlap)\n";
+              << " s; the three overlap; " << run.engine_name() << " engine)\n";
   } catch (const SimulationFailure& e) {  // diverged, controller failed, or interrupted
     if (!InterruptRequested()) {
       std::cerr << "error: " << e.what() << " (no video written)\n";

@@ -49,7 +49,8 @@ int RunConvergeCommand(const ConvergeOptions& o);
 
 struct RenderCommandOptions {
   std::string scenario;
-  std::string out;  // empty: out/<scenario name>/video.mp4
+  std::string out;     // empty: out/<scenario name>/video.mp4
+  std::string engine;  // "mujoco" or "analytic"; empty: the scenario's (as RunOptions::engine)
   std::string size = "1280x720";
   double fps = 30;           // [1/s]
   double speed = 0;          // simulated seconds per video second (when speed_given)
@@ -57,7 +58,8 @@ struct RenderCommandOptions {
   bool progress = true;
   bool allow_large_output = false;  // --allow-large-output: more than 100000 frames
 };
-// renders the scenario's MuJoCo run to an MP4; exit code 0, 3 diverged, 4 interrupted, 5 the video
+// renders the scenario's run on its engine to an MP4 (the analytic engines' states drawn in the
+// MuJoCo engine's models, render/analytic_display.h); exit code 0, 3 diverged, 4 interrupted, 5 the video
 // could not be written, 4 interrupted. The options, the output (a regular file or a new name ending
 // in .mp4 in an existing, writable folder, none of the scenario's input files; the default
 // out/<scenario name>/ is created, and removed again when left empty) and ffmpeg are checked

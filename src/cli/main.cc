@@ -8,7 +8,8 @@
 //                               [--out FILE.json]
 //                                                          the largest step within the tolerances
 //   stratosat render SCENARIO [--out FILE.mp4] [--size WxH] [--fps F] [--speed N]
-//                             [--allow-large-output]       headless MP4 of the MuJoCo run
+//                             [--engine mujoco|analytic] [--allow-large-output]
+//                                                          headless MP4 of the run
 //   stratosat campaign CAMPAIGN.toml [--out DIR] [--jobs N] [--shard I/N] [--resume]
 //                      [--keep-worst N] [--members N]   Monte Carlo and sweeps (README)
 //   stratosat campaign merge DIR... --out DIR              shard folders -> one campaign's results
@@ -115,9 +116,9 @@ int main(int argc, char** argv) {
   converge->add_option("--out", co.out, "write the JSON to this file instead of standard output");
 
   RenderCommandOptions vo2;
-  auto* render =
-      app.add_subcommand("render", "render a scenario's MuJoCo run to an MP4 (headless)");
+  auto* render = app.add_subcommand("render", "render a scenario's run to an MP4 (headless)");
   render->add_option("scenario", vo2.scenario, "scenario file (TOML)")->required();
+  render->add_option("--engine", vo2.engine, "mujoco or analytic (default: the scenario's)");
   render->add_option("--out", vo2.out, "video file (default: out/<scenario name>/video.mp4)");
   render->add_option("--size", vo2.size, "frame size WxH (default 1280x720)");
   render->add_option("--fps", vo2.fps, "frames per second (default 30)");

@@ -572,6 +572,31 @@ const std::vector<CliCase>& Cases() {
          return Invocation{{"render", sc, "--out", (d / "v.mp4").string(), "--no-progress"},
                            {"simulation.engine", "runs only in MuJoCo with RK4"}};
        }},
+      // --engine as `run` takes it: the same checks, the same words
+      {"render_engine_unknown",
+       [](const fs::path& d) {
+         return RenderCase(
+             d, {"--engine", "bullet"},
+             {"command line: --engine: unknown engine \"bullet\"", "accepted: mujoco, analytic"});
+       }},
+      {"render_engine_empty",
+       [](const fs::path& d) {
+         return RenderCase(d, {"--engine", ""}, {"command line: --engine: is empty"});
+       }},
+      {"render_segments_engine_unknown",
+       [](const fs::path& d) {
+         return RenderSegmentsCase(d, {"--engine", "Analytic"},
+                                   {"--engine: unknown engine \"Analytic\"", "mujoco, analytic"});
+       }},
+      {"render_segments_extensible_analytic",
+       [](const fs::path& d) {
+         Invocation inv = RenderCase(
+             d, {"--engine", "analytic"},
+             {"tether.EA: engine \"analytic\" flies an inextensible chain", "engine \"mujoco\""});
+         inv.args[1] =
+             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\nEA = 7.85e4\n");
+         return inv;
+       }},
       {"export_segments_negative",
        [](const fs::path&) {
          return Invocation{{"export-mjcf", "--segments", "-3"},
@@ -1855,6 +1880,66 @@ TEST(CliTest, RenderDrawsASegmentedTether) {
   pclose(p);
   ASSERT_TRUE(got);
   EXPECT_EQ(std::atoi(buf), 100);
+  fs::remove_all(dir);
+}
+
+// every frame of an MP4 as RGB bytes (ffmpeg decodes it); empty if it cannot
+std::string DecodedFrames(const fs::path& mp4) {
+  FILE* p = popen(
+      ("ffmpeg -v error -i '" + mp4.string() + "' -f rawvideo -pix_fmt rgb24 -").c_str(), "r");
+  if (!p) return "";
+  std::string bytes;
+  char buf[1 << 16];
+  size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) bytes.append(buf, n);
+  return pclose(p) == 0 ? bytes : "";
+}
+
+// `render --engine analytic` of the 10 s scenario, rigid and with 20 segments: the analytic
+// engines' states drawn in the MuJoCo engine's models give the MuJoCo engine's video
+TEST(CliTest, RenderWithTheAnalyticEngineGivesTheMujocoVideo) {
+  if (!HaveProgram("ffmpeg") || !HaveProgram("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe missing";
+  const fs::path dir = TempDir("cli_render_analytic");
+  for (const bool segments : {false, true}) {
+    const std::string s = WriteScenario(
+        dir, ShortScenario() + (segments ? "\n[tether]\nmodel = \"segments\"\n" : ""));
+    std::string frames[2];
+    for (int e = 0; e < 2; ++e) {
+      const std::string engine = e == 0 ? "mujoco" : "analytic";
+      const fs::path out = dir / (engine + ".mp4");
+      // 10 s at 1 simulated s per video s and 10 fps: 100 frames
+      const CliResult r = RunCli({"render", s, "--engine", engine, "--out", out.string(), "--size",
+                                  "320x240", "--speed", "1", "--fps", "10", "--no-progress"},
+                                 dir);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_NE(r.err.find("wrote " + out.string() + " (100 frames at 320x240"), std::string::npos)
+          << r.err;
+      EXPECT_NE(r.err.find(engine + " engine)"), std::string::npos) << r.err;
+      FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                       "stream=nb_read_frames -of csv=p=0 '" +
+                       out.string() + "'")
+                          .c_str(),
+                      "r");
+      char buf[64] = {};
+      ASSERT_NE(p, nullptr);
+      const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
+      pclose(p);
+      ASSERT_TRUE(got);
+      EXPECT_EQ(std::atoi(buf), 100);
+      frames[e] = DecodedFrames(out);
+      ASSERT_EQ(frames[e].size(), 100u * 320u * 240u * 3u);
+      fs::remove(out);
+    }
+    size_t differ = 0;
+    for (size_t i = 0; i < frames[0].size(); ++i) differ += frames[0][i] != frames[1][i];
+    std::printf("%s: %zu of %zu decoded bytes differ between the engines' videos\n",
+                segments ? "20 segments" : "rigid", differ, frames[0].size());
+    // the states agree to rounding, and the rendered frames are identical
+    // (tests/render/analytic_display_test.cc): measured 0 bytes, the MP4s byte-identical. A pixel
+    // that did differ would change the decoded pixels of its 16x16 macroblock and of the blocks
+    // predicted from it in later frames: 1e-3 of the bytes (a few such blocks per frame) is allowed
+    EXPECT_LE(differ, frames[0].size() / 1000);
+  }
   fs::remove_all(dir);
 }
 
