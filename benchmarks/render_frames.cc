@@ -1,9 +1,10 @@
 // Frames of a scenario's video, rendered without encoding: for comparing renderers (picture and
 // cost) and for profiling the renderer alone. A segmented tether's scenario is drawn as
-// `stratosat render` draws it (render/chain_display.h).
+// `stratosat render` draws it (render/chain_display.h), and so are the analytic engines' states
+// (--engine analytic: render/analytic_display.h).
 //
 //   render_frames SCENARIO [--size 1280x720] [--frames N] [--dump DIR] [--at K,K,...]
-//                 [--profile FIRST] [--raw FILE]
+//                 [--profile FIRST] [--raw FILE] [--engine mujoco|analytic]
 //
 // Renders the first N frames (default: all) of the video `stratosat render SCENARIO` makes, at the
 // same times and with the same overlay (the default speed: the whole run in 40 s at 30 fps), and
@@ -30,12 +31,14 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "io/scenario.h"
+#include "render/analytic_display.h"
 #include "render/chain_display.h"
 #include "render/frame_renderer.h"
 #include "render/render_run.h"
@@ -50,9 +53,9 @@ double CpuSeconds() {
 }
 
 int Usage() {
-  std::fprintf(
-      stderr,
-      "usage: render_frames SCENARIO [--size WxH] [--frames N] [--dump DIR] [--at K,...]\n");
+  std::fprintf(stderr,
+               "usage: render_frames SCENARIO [--size WxH] [--frames N] [--dump DIR] [--at K,...] "
+               "[--engine mujoco|analytic]\n");
   return 2;
 }
 
@@ -61,7 +64,7 @@ int Usage() {
 int main(int argc, char** argv) {
   using namespace stratosat;
   if (argc < 2) return Usage();
-  std::string size = "1280x720", dump, raw_path;
+  std::string size = "1280x720", dump, raw_path, engine;
   long limit = -1, profile_from = -1;
   std::set<long> at;
   for (int i = 2; i < argc; ++i) {
@@ -76,6 +79,8 @@ int main(int argc, char** argv) {
       profile_from = std::atol(v.c_str());
     } else if (a == "--raw") {
       raw_path = v;
+    } else if (a == "--engine") {
+      engine = v;
     } else if (a == "--dump") {
       dump = v;
     } else if (a == "--at") {
@@ -93,19 +98,35 @@ int main(int argc, char** argv) {
     ro.style.title = sc.name;
     const int n_all = VideoFrameCount(sc.duration, ro);
     const int n = limit >= 0 ? static_cast<int>(std::min<long>(limit, n_all)) : n_all;
-    ScenarioRun run(sc, "mujoco");
+    ScenarioRun run(sc, engine);
     FrameStyle style = ro.style;
     style.wind_balloon = sc.params.V35;
     style.wind_sail = sc.params.V20;
-    // a segmented tether: its state drawn in its display model, as `stratosat render` draws it
+    // a segmented tether: its state drawn in its display model, and the analytic engines' in the
+    // MuJoCo engine's models, as `stratosat render` draws them
+    std::function<double(double)> y_d;
+    if (!sc.open_loop) y_d = [&sc](double t) { return sc.trajectory.Eval(t)[0]; };
+    double last_delta = 0;  // the rigid analytic model's deflection of the last step
+    auto step_to = [&](double t) {
+      while (!run.done() && run.time() < t - 0.5 * sc.dt) last_delta = run.Step().delta;
+    };
     ModelPtr display;
+    std::unique_ptr<AnalyticChainDisplay> achain_display;
+    std::unique_ptr<RigidDisplay> rigid_display;
     RenderSource chain;
     if (run.chain()) {
       display = ChainDisplayModel(sc.params, run.chain()->spec(), run.chain()->model());
-      std::function<double(double)> y_d;
-      if (!sc.open_loop) y_d = [&sc](double t) { return sc.trajectory.Eval(t)[0]; };
-      chain = ChainRenderSource(
-          *run.chain(), display.get(), [](double) {}, y_d);
+      chain = ChainRenderSource(*run.chain(), display.get(), step_to, y_d);
+    } else if (run.analytic_chain()) {
+      ChainSpec spec;
+      spec.segments = sc.tether_model.segments;
+      achain_display = std::make_unique<AnalyticChainDisplay>(sc.params, spec);
+      chain = AnalyticChainRenderSource(*run.analytic_chain(), *achain_display, step_to, y_d);
+    } else if (!run.engine()) {
+      rigid_display = std::make_unique<RigidDisplay>(sc.params, sc.mjcf_path);
+      chain = PaperStateRenderSource(
+          *rigid_display, [&run] { return run.time(); }, [&run] { return run.state(); },
+          [&last_delta] { return last_delta; }, step_to, y_d);
     }
     FrameRenderer renderer(chain.model ? chain.model : run.engine()->model(), ro.width, ro.height,
                            style);
@@ -116,7 +137,11 @@ int main(int argc, char** argv) {
     double render_s = 0, render_cpu = 0;
     for (int k = 0; k < n; ++k) {
       const double t = k * dt_frame;
-      while (!run.done() && run.time() < t - 0.5 * sc.dt) run.Step();
+      if (chain.model) {
+        chain.advance(t);
+      } else {
+        step_to(t);
+      }
       Overlay ov;
       const mjData* data = chain.data;
       if (chain.model) {

@@ -1934,11 +1934,13 @@ TEST(CliTest, RenderWithTheAnalyticEngineGivesTheMujocoVideo) {
     for (size_t i = 0; i < frames[0].size(); ++i) differ += frames[0][i] != frames[1][i];
     std::printf("%s: %zu of %zu decoded bytes differ between the engines' videos\n",
                 segments ? "20 segments" : "rigid", differ, frames[0].size());
-    // the states agree to rounding, and the rendered frames are identical
-    // (tests/render/analytic_display_test.cc): measured 0 bytes, the MP4s byte-identical. A pixel
-    // that did differ would change the decoded pixels of its 16x16 macroblock and of the blocks
-    // predicted from it in later frames: 1e-3 of the bytes (a few such blocks per frame) is allowed
-    EXPECT_LE(differ, frames[0].size() / 1000);
+    // none: over these 10 s the engines' states agree to ~1e-13 m and the rendered frames are
+    // the same (tests/render/analytic_display_test.cc compares them pixel by pixel over 200 s: 0
+    // differ), and the encoder makes the same video of the same frames (measured: the MP4s
+    // byte-identical). Where frames do differ (late in the 10000 s video, a row along the boom,
+    // that test's bound) the encoder spreads it through its predictions: that is the render
+    // test's to bound, on the frames themselves
+    EXPECT_EQ(differ, 0u);
   }
   fs::remove_all(dir);
 }

@@ -365,13 +365,17 @@ class AnalyticVideoTest : public testing::Test {
 };
 
 // The allowed difference between the two engines' frames. The states agree to ~1e-11 m and
-// 1e-15 rad (ChainStateIsMujocosChainStateOfTheSameRun), 1e-8 of the smallest pixel (the close-ups'
-// ~1 cm): a pixel changes only if an edge passes within that of its sample point, or an overlay
-// figure sits at a rounding boundary of its last digit and is printed the other way. Measured: no
-// pixel differs in any frame, and the MP4s are byte-identical. Allowed: one flipped overlay glyph
-// per frame (at 320x240 a glyph of the overlay's font covers ~60 pixels) and a few edge pixels:
-// 100 pixels, 0.13% of the frame.
-constexpr int kAllowedPixels = 100;
+// 1e-15 rad (ChainStateIsMujocosChainStateOfTheSameRun), far below a pixel (the close-ups' ~1 cm)
+// and below the float the rasterizer gets: a pixel changes only where an edge lies exactly on a
+// pixel's sample boundary. One does: the sail inset turns with psi, so the boom lies along a pixel
+// row, and once MuJoCo's sail has drifted from level (2e-12 rad at 600 s, above; the analytic pose
+// is level) a row of its edge can be drawn in other shades. Measured here: no pixel differs in
+// any frame, the MP4s byte-identical. In the whole 10000 s video at 1280x720 (`render_frames
+// --raw` of both engines): frames up to 534 (t = 4450 s) identical, then 101 of 1200 differ, at
+// most 1003 pixels (0.11%; by up to 6 levels on the boom, and in the right-hand close-ups and
+// the shape panel once the states part by 1e-7 m after 5000 s, README). Allowed: 0.2% of the
+// frame.
+constexpr int kAllowedPixels = 320 * 240 / 500;
 
 void ExpectSameVideo(const Video& mujoco, const Video& analytic) {
   ASSERT_EQ(mujoco.frames.size(), 50u);
