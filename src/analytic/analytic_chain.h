@@ -59,6 +59,7 @@ class AnalyticChain {
   const Eigen::VectorXd& qd() const { return qd_; }
   void SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t = 0.0);
   ChainDynamics& dynamics() { return dyn_; }
+  const ChainSpec& spec() const { return spec_; }
 
  private:
   // q'' at (t, q, q') with deflection delta; fills *report when not null

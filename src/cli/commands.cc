@@ -371,9 +371,7 @@ int RunRenderCommand(const RenderCommandOptions& o) {
     chain_display = ChainDisplayModel(sc.params, chain->spec(), chain->model());
     source = ChainRenderSource(*chain, chain_display.get(), step_to, y_d);
   } else if (AnalyticChain* achain = run.analytic_chain()) {
-    ChainSpec spec;
-    spec.segments = sc.tether_model.segments;
-    achain_display = std::make_unique<AnalyticChainDisplay>(sc.params, spec);
+    achain_display = std::make_unique<AnalyticChainDisplay>(sc.params, achain->spec());
     source = AnalyticChainRenderSource(*achain, *achain_display, step_to, y_d);
   } else if (!run.engine()) {
     rigid_display = std::make_unique<RigidDisplay>(sc.params, sc.mjcf_path);

@@ -26,10 +26,10 @@ int Need(const mjModel* m, mjtObj type, const std::string& name) {
 
 AnalyticChainDisplay::AnalyticChainDisplay(const Params& p, const ChainSpec& spec)
     : segments_(spec.segments) {
-  if (spec.EA > 0 || spec.fixed_balloon) {
-    throw std::invalid_argument(
-        "AnalyticChainDisplay: the analytic chain is inextensible and its balloon free");
+  if (spec.fixed_balloon) {
+    throw std::invalid_argument("AnalyticChainDisplay: the balloon must be free");
   }
+  per_segment_ = spec.EA > 0 ? 3 : 2;
   const ModelPtr chain = LoadMjcfText(BuildChainMjcf(p, spec), "generated chain MJCF");
   model_ = ChainDisplayModel(p, spec, chain.get());
   data_.reset(mj_makeData(model_.get()));
@@ -40,6 +40,7 @@ AnalyticChainDisplay::AnalyticChainDisplay(const Params& p, const ChainSpec& spe
   for (int i = 0; i < segments_; ++i) {
     joints.push_back(Need(m, mjOBJ_JOINT, ChainJointName(i, "alpha")));
     joints.push_back(Need(m, mjOBJ_JOINT, ChainJointName(i, "beta")));
+    if (per_segment_ == 3) joints.push_back(Need(m, mjOBJ_JOINT, ChainJointName(i, "stretch")));
   }
   for (int j : joints) {
     qpos_of_.push_back(m->jnt_qposadr[j]);
@@ -51,7 +52,7 @@ AnalyticChainDisplay::AnalyticChainDisplay(const Params& p, const ChainSpec& spe
   body_last_ = Need(m, mjOBJ_BODY, ChainSegmentName(segments_ - 1));
   body_sail_ = Need(m, mjOBJ_BODY, kSail);
   actuator_ = Need(m, mjOBJ_ACTUATOR, mjcf_names::kRudder);
-  // every dof is one of these (an inextensible chain: no stretch slides)
+  // every dof is one of these or the sail's three hinges
   if (m->nq != m->nv || m->nv != static_cast<int>(joints.size()) + 3) {
     throw std::logic_error("AnalyticChainDisplay: the chain's model has joints this file lacks");
   }
@@ -59,7 +60,7 @@ AnalyticChainDisplay::AnalyticChainDisplay(const Params& p, const ChainSpec& spe
 
 void AnalyticChainDisplay::SetState(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t,
                                     double delta) {
-  const int n = 3 + 2 * segments_ + 1;  // chain_dynamics.h's coordinates
+  const int n = 3 + per_segment_ * segments_ + 1;  // chain_dynamics.h's coordinates
   if (q.size() != n || qd.size() != n) {
     throw std::invalid_argument("AnalyticChainDisplay::SetState: wrong state size");
   }

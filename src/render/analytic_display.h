@@ -51,7 +51,7 @@ namespace stratosat {
 class AnalyticChainDisplay {
  public:
   // the display model of BuildChainMjcf(p, spec) (ChainDisplayModel) and its data, at q = 0.
-  // std::invalid_argument for an extensible spec (EA > 0: the analytic chain has no stretch);
+  // std::invalid_argument for a fixed balloon (a test set-up, never a run's);
   // std::logic_error when the model lacks a joint of the chain (chain_display.h, chain_mjcf.h).
   AnalyticChainDisplay(const Params& p, const ChainSpec& spec);
   AnalyticChainDisplay(const AnalyticChainDisplay&) = delete;
@@ -70,6 +70,7 @@ class AnalyticChainDisplay {
 
  private:
   int segments_ = 0;
+  int per_segment_ = 2;  // alpha, beta (, s with EA)
   ModelPtr model_;
   DataPtr data_;
   // MuJoCo addresses of the analytic coordinates q[k] (qpos, dof); -1: none (a fixed balloon)

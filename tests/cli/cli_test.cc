@@ -588,15 +588,6 @@ const std::vector<CliCase>& Cases() {
          return RenderSegmentsCase(d, {"--engine", "Analytic"},
                                    {"--engine: unknown engine \"Analytic\"", "mujoco, analytic"});
        }},
-      {"render_segments_extensible_analytic",
-       [](const fs::path& d) {
-         Invocation inv = RenderCase(
-             d, {"--engine", "analytic"},
-             {"tether.EA: engine \"analytic\" flies an inextensible chain", "engine \"mujoco\""});
-         inv.args[1] =
-             WriteScenario(d, ShortScenario() + "\n[tether]\nmodel = \"segments\"\nEA = 7.85e4\n");
-         return inv;
-       }},
       {"export_segments_negative",
        [](const fs::path&) {
          return Invocation{{"export-mjcf", "--segments", "-3"},

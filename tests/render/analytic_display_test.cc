@@ -218,12 +218,47 @@ TEST(AnalyticDisplay, RigidStateIsEngineSimsState) {
   EXPECT_EQ(d->time, 12.5);
 }
 
+TEST(AnalyticDisplay, DrawsAStretchingChainAtItsNodes) {
+  // an extensible chain (EA = 7.85e4 N): the slides drawn from the analytic q, every node where
+  // the analytic chain puts it, the sail level
+  const Params& p = PaperParams();
+  ChainSpec spec;
+  spec.segments = 4;
+  spec.EA = 7.85e4;
+  spec.stretch_damping_ratio = 0.1;
+  State s;
+  s.q << 0, 1000, -35000, 0.02, -0.01, 0.3;
+  s.qd << 30, 0, 0, 1e-3, 0, 0.01;
+  AnalyticChain chain(p, spec, 0.1, Environment::Paper(p, s));
+  chain.SetStraightState(s);
+  for (int k = 0; k < 300; ++k) chain.Step(0.02);
+  AnalyticChainDisplay display(p, spec);
+  display.Show(chain);
+  const mjModel* m = display.model();
+  const mjData* d = display.data();
+  const std::vector<Vec3> nodes = chain.NodePositions();
+  double worst = 0;
+  for (int i = 1; i < spec.segments; ++i) {
+    const int b = mj_name2id(m, mjOBJ_BODY, ChainSegmentName(i).c_str());
+    ASSERT_GE(b, 0);
+    double r[3];
+    WorldToPaper(d->xpos + 3 * b, r);
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(r[c] - nodes[i][c]));
+  }
+  const int sail = mj_name2id(m, mjOBJ_BODY, mjcf_names::kSail);
+  double r[3];
+  WorldToPaper(d->xpos + 3 * sail, r);
+  for (int c = 0; c < 3; ++c) worst = std::max(worst, std::fabs(r[c] - nodes.back()[c]));
+  std::printf("extensible chain drawn: worst node %.3g m, stretch of seg0 %.4f m\n", worst,
+              chain.q()[chain.dynamics().StretchIndex(0)]);
+  // positions of 3.5e4 m from two kinematics (MuJoCo's and chain_dynamics.h's): rounding
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(chain.q()[chain.dynamics().StretchIndex(0)], 10.0);  // the slides are open
+  EXPECT_NEAR(d->xmat[9 * sail + 8], 1.0, 1e-12);  // level: the sail's z axis vertical
+}
+
 TEST(AnalyticDisplay, RefusesWhatItCannotDraw) {
   const Params& p = PaperParams();
-  ChainSpec stretch;
-  stretch.segments = 3;
-  stretch.EA = 7.85e4;
-  EXPECT_THROW(AnalyticChainDisplay(p, stretch), std::invalid_argument);
   ChainSpec fixed;
   fixed.segments = 3;
   fixed.fixed_balloon = true;
