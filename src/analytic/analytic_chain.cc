@@ -44,13 +44,9 @@ void AnalyticChain::SetStraightState(const State& s, double t) {
   qd[dyn_.BetaIndex(0)] = s.qd[kBeta];
   q[dyn_.PsiIndex()] = s.q[kPsi];
   qd[dyn_.PsiIndex()] = s.qd[kPsi];
-  // an extensible tether at the hanging chain's static stretch: slide i carries the weight below
-  // node i, m_seg g_T (N - i) + m_S g_S, on its spring k = EA / L (as ChainSim)
-  const int n = dyn_.segments();
-  for (int i = 0; i < n; ++i) {
-    if (dyn_.StretchIndex(i) < 0) continue;
-    const double below = p_.m_T / n * p_.g_T * (n - i) + p_.m_S * p_.g_S;
-    q[dyn_.StretchIndex(i)] = below / dyn_.StretchStiffness();
+  // an extensible tether at the hanging chain's static stretch (model/chain_spec.h, as ChainSim)
+  for (int i = 0; i < dyn_.segments(); ++i) {
+    if (dyn_.StretchIndex(i) >= 0) q[dyn_.StretchIndex(i)] = StaticStretch(p_, spec_, i);
   }
   SetState(q, qd, t);
 }

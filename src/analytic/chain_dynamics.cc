@@ -58,6 +58,7 @@ ChainDynamics::ChainDynamics(const Params& p, const ChainSpec& spec) : p_(p), sp
   bp_.resize(static_cast<size_t>(n_) + 1);
   lu_.resize(static_cast<size_t>(n_) + 1);
   x_.resize(static_cast<size_t>(n_) + 1);
+  joints_.resize(static_cast<size_t>(n_));
   r_B_.setZero();
   f_B_.setZero();
 }
@@ -272,13 +273,7 @@ double ChainDynamics::SolveExtensible(Eigen::VectorXd* qdd) {
   const double m3 = m_seg_ / 3.0, m6 = m_seg_ / 6.0;
   const bool fixed = spec_.fixed_balloon;
   const Matrix3d I3 = Matrix3d::Identity();
-  // per joint i: the coefficients of (C2) and its right side, and the spring's force along e_i
-  struct Joint {
-    Vector3d gP[2], gO[2], gN[2];
-    double rhs[2];
-    double spring;  // on the rod along e_i (its reaction on node i)
-  };
-  std::vector<Joint> J(static_cast<size_t>(n));
+  std::vector<JointRows>& J = joints_;  // (C2) at every node (chain_dynamics.h)
   for (int i = 0; i < n; ++i) {
     const size_t k = static_cast<size_t>(i);
     const Segment& s = seg_[k];
@@ -313,7 +308,7 @@ double ChainDynamics::SolveExtensible(Eigen::VectorXd* qdd) {
       const int i = b - 1;
       const size_t k = static_cast<size_t>(i);
       const Vector3d e = seg_[k].R.col(2);
-      const Joint& j = J[k];
+      const JointRows& j = J[k];
       // o_i's and node i+1's masses (the rod's, the sail's at node N)
       D.block<3, 3>(0, 0) = m3 * I3;
       D.block<3, 3>(0, 3) = m6 * I3;
@@ -340,7 +335,7 @@ double ChainDynamics::SolveExtensible(Eigen::VectorXd* qdd) {
     }
     if (b < n) {
       // the lowest node of block b takes the multipliers of joint b (the rod below)
-      const Joint& j = J[static_cast<size_t>(b)];
+      const JointRows& j = J[static_cast<size_t>(b)];
       if (!(b == 0 && fixed)) {
         for (int c = 0; c < 2; ++c) U.block<3, 1>(P_slot(b), 6 + c) = -j.gP[c];
       }
@@ -368,7 +363,7 @@ double ChainDynamics::SolveExtensible(Eigen::VectorXd* qdd) {
   }
   if (!fixed) qdd->head<3>() = acc_[0];
   // the tether's pull on the balloon: the multipliers' forces at node 0 and the spring's reaction
-  const Joint& j0 = J[0];
+  const JointRows& j0 = J[0];
   const Vector3d f = j0.gP[0] * x9_[1][6] + j0.gP[1] * x9_[1][7] - j0.spring * seg_[0].R.col(2);
   return f.norm();
 }

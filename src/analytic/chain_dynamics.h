@@ -141,6 +141,14 @@ class ChainDynamics {
   std::vector<Eigen::PartialPivLU<Matrix9>> lu9_;
   std::vector<Vector9> b9_, x9_;
   std::vector<Matrix9> U9_;
+  // per node i of an extensible chain: the coefficients of (C2) and its right side, and the
+  // spring's force on rod i along e_i (its reaction on node i)
+  struct JointRows {
+    Eigen::Vector3d gP[2], gO[2], gN[2];
+    double rhs[2] = {0, 0};
+    double spring = 0;
+  };
+  std::vector<JointRows> joints_;
   std::vector<Eigen::Vector3d> acc_;
 };
 

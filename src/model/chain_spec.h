@@ -4,6 +4,8 @@
 #ifndef STRATOSAT_MODEL_CHAIN_SPEC_H_
 #define STRATOSAT_MODEL_CHAIN_SPEC_H_
 
+#include "model/params.h"
+
 namespace stratosat {
 
 // the segmented tether's options
@@ -22,6 +24,16 @@ inline constexpr double kTetherRadius = 0.005;
 // most segments accepted (beyond this the transverse modes of a segment need steps far below the
 // paper's 0.1 s)
 inline constexpr int kMaxChainSegments = 1000;
+
+// the static stretch of segment i (0 .. N-1) of an extensible chain hanging still [m]: its spring
+// k = EA / L carries the weight below node i, m_T / N g_T (N - i) + m_S g_S (Table 1's gravities);
+// 0 when inextensible. Both engines start an extensible tether there (SetStraightState).
+inline double StaticStretch(const Params& p, const ChainSpec& spec, int i) {
+  if (!(spec.EA > 0)) return 0.0;
+  const int n = spec.segments;
+  const double below = p.m_T / n * p.g_T * (n - i) + p.m_S * p.g_S;
+  return below / (spec.EA / (p.l / n));
+}
 
 }  // namespace stratosat
 

@@ -111,14 +111,10 @@ void ChainSim::SetStraightState(const State& s, double t) {
   d->qvel[dof_level_beta_] = s.qd[kBeta];
   d->qpos[qpos_yaw_] = s.q[kPsi];
   d->qvel[dof_yaw_] = s.qd[kPsi];
-  // an extensible tether starts at the static stretch of the hanging chain: slide i carries the
-  // weight below node i, m_seg g_T (N - i) + m_S g_S, on its spring k = EA / L (chain_mjcf.h)
-  const int n = spec_.segments;
-  for (int i = 0; i < n; ++i) {
+  // an extensible tether starts at the static stretch of the hanging chain (model/chain_spec.h)
+  for (int i = 0; i < spec_.segments; ++i) {
     const int ds = dof_stretch_[static_cast<size_t>(i)];
-    if (ds < 0) continue;
-    const double below = p_.m_T / n * p_.g_T * (n - i) + p_.m_S * p_.g_S;
-    d->qpos[m_->jnt_qposadr[m_->dof_jntid[ds]]] = below / m_->jnt_stiffness[m_->dof_jntid[ds]];
+    if (ds >= 0) d->qpos[m_->jnt_qposadr[m_->dof_jntid[ds]]] = StaticStretch(p_, spec_, i);
   }
   mju_zero(d->qacc_warmstart, m_->nv);
   t0_ = t;

@@ -121,15 +121,8 @@ RenderSource AnalyticChainRenderSource(AnalyticChain& chain, AnalyticChainDispla
   };
   s.overlay = [&chain, y_d = std::move(y_d)] {
     const State x = ChordObservation(chain.Kinematics());
-    Overlay o;
-    o.t = chain.time();
-    o.y = x.q[kY];
-    if (y_d) o.y_d = y_d(o.t);
-    o.delta = chain.Delta();
-    o.psi = x.q[kPsi];
-    o.tether_P = chain.NodePositions();
-    o.top_tension = chain.Report().top_tension;
-    return o;
+    return SegmentedOverlay(chain.time(), x, y_d, chain.Delta(), chain.NodePositions(),
+                            chain.Report().top_tension);
   };
   return s;
 }

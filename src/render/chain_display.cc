@@ -128,6 +128,19 @@ ModelPtr ChainDisplayModel(const Params& p, const ChainSpec& spec, const mjModel
   return m;
 }
 
+Overlay SegmentedOverlay(double t, const State& chord, const std::function<double(double)>& y_d,
+                         double delta, std::vector<Vec3> nodes, double top_tension) {
+  Overlay o;
+  o.t = t;
+  o.y = chord.q[kY];
+  if (y_d) o.y_d = y_d(t);
+  o.delta = delta;
+  o.psi = chord.q[kPsi];
+  o.tether_P = std::move(nodes);
+  o.top_tension = top_tension;
+  return o;
+}
+
 RenderSource ChainRenderSource(ChainSim& chain, const mjModel* display,
                                std::function<void(double)> advance,
                                std::function<double(double)> y_d) {
@@ -138,15 +151,8 @@ RenderSource ChainRenderSource(ChainSim& chain, const mjModel* display,
   s.advance = std::move(advance);
   s.overlay = [&chain, y_d = std::move(y_d)] {
     const State x = chain.Observe();
-    Overlay o;
-    o.t = chain.time();
-    o.y = x.q[kY];
-    if (y_d) o.y_d = y_d(o.t);
-    o.delta = chain.Delta();
-    o.psi = x.q[kPsi];
-    o.tether_P = chain.NodePositions();
-    o.top_tension = chain.TopTension();
-    return o;
+    return SegmentedOverlay(chain.time(), x, y_d, chain.Delta(), chain.NodePositions(),
+                            chain.TopTension());
   };
   return s;
 }

@@ -14,6 +14,7 @@
 #include <mujoco/mujoco.h>
 
 #include <functional>
+#include <vector>
 
 #include "model/params.h"
 #include "mujoco/chain_mjcf.h"
@@ -38,6 +39,11 @@ ModelPtr ChainDisplayModel(const Params& p, const ChainSpec& spec, const mjModel
 RenderSource ChainRenderSource(ChainSim& chain, const mjModel* display,
                                std::function<void(double)> advance,
                                std::function<double(double)> y_d);
+
+// the overlay of a segmented tether at time t [s], from either engine: the chord observation's
+// y and psi, y_d(t) (an empty function: none), the deflection delta, the nodes and the top tension
+Overlay SegmentedOverlay(double t, const State& chord, const std::function<double(double)>& y_d,
+                         double delta, std::vector<Vec3> nodes, double top_tension);
 
 }  // namespace stratosat
 

@@ -25,6 +25,7 @@
 
 #include "support/netcdf_test_file.h"
 #include "support/scenario_test_support.h"
+#include "support/video_probe.h"
 
 namespace stratosat {
 namespace {
@@ -1832,17 +1833,7 @@ TEST(CliTest, TwoRendersIntoOneFileBothGiveADecodableVideo) {
   EXPECT_EQ(ra.exit_code, 0) << ra.err;
   EXPECT_EQ(rb.exit_code, 0) << rb.err;
   EXPECT_EQ(Entries(dir), (std::set<std::string>{"scenario.toml", "v.mp4"}));
-  FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                   "stream=nb_read_frames -of csv=p=0 '" +
-                   (dir / "v.mp4").string() + "'")
-                      .c_str(),
-                  "r");
-  char buf[64] = {};
-  ASSERT_NE(p, nullptr);
-  const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
-  pclose(p);
-  ASSERT_TRUE(got);
-  EXPECT_EQ(std::atoi(buf), 100);
+  EXPECT_EQ(VideoFrameCountOf((dir / "v.mp4").string()), 100);
   fs::remove_all(dir);
 }
 
@@ -1860,17 +1851,7 @@ TEST(CliTest, RenderDrawsASegmentedTether) {
             std::string::npos)
       << r.err;
   EXPECT_EQ(Entries(dir), (std::set<std::string>{"scenario.toml", "v.mp4"}));
-  FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                   "stream=nb_read_frames -of csv=p=0 '" +
-                   (dir / "v.mp4").string() + "'")
-                      .c_str(),
-                  "r");
-  char buf[64] = {};
-  ASSERT_NE(p, nullptr);
-  const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
-  pclose(p);
-  ASSERT_TRUE(got);
-  EXPECT_EQ(std::atoi(buf), 100);
+  EXPECT_EQ(VideoFrameCountOf((dir / "v.mp4").string()), 100);
   fs::remove_all(dir);
 }
 
@@ -1906,17 +1887,7 @@ TEST(CliTest, RenderWithTheAnalyticEngineGivesTheMujocoVideo) {
       EXPECT_NE(r.err.find("wrote " + out.string() + " (100 frames at 320x240"), std::string::npos)
           << r.err;
       EXPECT_NE(r.err.find(engine + " engine)"), std::string::npos) << r.err;
-      FILE* p = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                       "stream=nb_read_frames -of csv=p=0 '" +
-                       out.string() + "'")
-                          .c_str(),
-                      "r");
-      char buf[64] = {};
-      ASSERT_NE(p, nullptr);
-      const bool got = std::fgets(buf, sizeof buf, p) != nullptr;
-      pclose(p);
-      ASSERT_TRUE(got);
-      EXPECT_EQ(std::atoi(buf), 100);
+      EXPECT_EQ(VideoFrameCountOf(out.string()), 100);
       frames[e] = DecodedFrames(out);
       ASSERT_EQ(frames[e].size(), 100u * 320u * 240u * 3u);
       fs::remove(out);

@@ -28,6 +28,7 @@
 #include "sim/scenario_run.h"
 #include "support/scenario_test_support.h"
 #include "support/test_params.h"
+#include "support/video_probe.h"
 
 namespace stratosat {
 namespace {
@@ -361,20 +362,6 @@ Video Render(ScenarioRun& run, const std::filesystem::path& dir) {
   return v;
 }
 
-// ffprobe's frame count and size of the first video stream; false if it cannot read the file
-bool Probe(const std::string& path, int* frames, int* width, int* height) {
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 "
-      "-show_entries stream=nb_read_frames,width,height -of csv=p=0 '" +
-      path + "'";
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return false;
-  char buf[256] = "";
-  const bool got = std::fgets(buf, sizeof buf, f) != nullptr;
-  const int status = pclose(f);
-  return got && status == 0 && std::sscanf(buf, "%d,%d,%d", width, height, frames) == 3;
-}
-
 // pixels of b that differ from a's in any channel, per frame
 std::vector<int> DifferingPixels(const Video& a, const Video& b) {
   std::vector<int> n;
@@ -429,7 +416,7 @@ void ExpectSameVideo(const Video& mujoco, const Video& analytic) {
       ReadText(mujoco.path) == ReadText(analytic.path) ? "byte-identical" : "differ",
       mujoco.stats.simulate_s, analytic.stats.simulate_s);
   int frames = 0, w = 0, h = 0;
-  ASSERT_TRUE(Probe(analytic.path, &frames, &w, &h));
+  ASSERT_TRUE(ProbeVideo(analytic.path, &frames, &w, &h));
   EXPECT_EQ(frames, 50);
   EXPECT_EQ(w, 320);
   EXPECT_EQ(h, 240);

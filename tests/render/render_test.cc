@@ -31,6 +31,7 @@
 #include "render/video_encoder.h"
 #include "sim/scenario_run.h"
 #include "support/test_params.h"
+#include "support/video_probe.h"
 
 namespace stratosat {
 namespace {
@@ -88,32 +89,6 @@ bool FoundNear(const std::vector<unsigned char>& img, int w, int h, double col, 
     }
   }
   return false;
-}
-
-// runs a shell command, returns its standard output (exit status in *status)
-std::string Run(const std::string& cmd, int* status) {
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) {
-    *status = -1;
-    return out;
-  }
-  char buf[256];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  *status = pclose(p);
-  return out;
-}
-
-// ffprobe's frame count and size of the first video stream; false if it cannot read the file
-bool Probe(const std::string& path, int* frames, int* width, int* height) {
-  int status = 0;
-  const std::string out =
-      Run("ffprobe -v error -count_frames -select_streams v:0 "
-          "-show_entries stream=nb_read_frames,width,height -of csv=p=0 '" +
-              path + "'",
-          &status);
-  // csv fields in ffprobe's stream order: width, height, nb_read_frames
-  return status == 0 && std::sscanf(out.c_str(), "%d,%d,%d", width, height, frames) == 3;
 }
 
 class RenderTest : public testing::Test {
@@ -297,7 +272,7 @@ TEST_F(RenderTest, EncodesShortMp4) {
   EXPECT_TRUE(fs::exists(out));
   EXPECT_FALSE(fs::exists(enc.temp_path()));
   int frames = 0, w = 0, h = 0;
-  ASSERT_TRUE(Probe(out, &frames, &w, &h));
+  ASSERT_TRUE(ProbeVideo(out, &frames, &w, &h));
   EXPECT_EQ(frames, kFrames);
   EXPECT_EQ(w, kW);
   EXPECT_EQ(h, kH);
@@ -367,7 +342,7 @@ TEST_F(RenderTest, TwoEncodersOfOneFileUseTheirOwnTemporaryFiles) {
   a.Close();
   b.Close();
   int frames = 0, w = 0, h = 0;
-  ASSERT_TRUE(Probe(out, &frames, &w, &h));
+  ASSERT_TRUE(ProbeVideo(out, &frames, &w, &h));
   EXPECT_EQ(frames, 7);  // the last one closed
 }
 
@@ -452,7 +427,7 @@ TEST_F(RenderTest, RenderRunSamplesSimulatedTime) {
   ASSERT_EQ(times.size(), 20u);
   for (size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], 5.0 * k, 1e-9);
   int frames = 0, w = 0, h = 0;
-  ASSERT_TRUE(Probe(o.out, &frames, &w, &h));
+  ASSERT_TRUE(ProbeVideo(o.out, &frames, &w, &h));
   EXPECT_EQ(frames, 20);
   EXPECT_EQ(w, 320);
   EXPECT_EQ(h, 240);

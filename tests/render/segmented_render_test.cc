@@ -26,6 +26,7 @@
 #include "sim/scenario_run.h"
 #include "support/scenario_test_support.h"
 #include "support/test_params.h"
+#include "support/video_probe.h"
 
 namespace stratosat {
 namespace {
@@ -248,20 +249,6 @@ TEST_F(SegmentedRenderTest, SmallFramesLeaveThePanelOut) {
   }
 }
 
-// ffprobe's frame count and size of the first video stream; false if it cannot read the file
-bool Probe(const std::string& path, int* frames, int* width, int* height) {
-  const std::string cmd =
-      "ffprobe -v error -count_frames -select_streams v:0 "
-      "-show_entries stream=nb_read_frames,width,height -of csv=p=0 '" +
-      path + "'";
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return false;
-  char buf[256] = "";
-  const bool got = std::fgets(buf, sizeof buf, f) != nullptr;
-  const int status = pclose(f);
-  return got && status == 0 && std::sscanf(buf, "%d,%d,%d", width, height, frames) == 3;
-}
-
 TEST_F(SegmentedRenderTest, ShortClosedLoopRunMakesAnMp4) {
   if (FindProgram("ffmpeg").empty() || FindProgram("ffprobe").empty()) {
     GTEST_SKIP() << "ffmpeg/ffprobe not installed";
@@ -299,7 +286,7 @@ TEST_F(SegmentedRenderTest, ShortClosedLoopRunMakesAnMp4) {
   for (size_t k = 0; k < times.size(); ++k) EXPECT_NEAR(times[k], 4.0 * k, 1e-9) << k;
   EXPECT_NEAR(run.time(), 196.0, 1e-9);  // the last frame's time: the run stepped no further
   int frames = 0, w = 0, h = 0;
-  ASSERT_TRUE(Probe(o.out, &frames, &w, &h));
+  ASSERT_TRUE(ProbeVideo(o.out, &frames, &w, &h));
   EXPECT_EQ(frames, 50);
   EXPECT_EQ(w, 320);
   EXPECT_EQ(h, 240);
